@@ -1,0 +1,1 @@
+//! metachron-asl (work in progress).

@@ -1,0 +1,1 @@
+//! metachron-axoneme (work in progress).

@@ -1,0 +1,1 @@
+//! metachron-filament (work in progress).

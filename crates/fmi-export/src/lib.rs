@@ -1,0 +1,1 @@
+//! metachron-fmi (work in progress).

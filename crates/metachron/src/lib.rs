@@ -1,0 +1,1 @@
+//! metachron (work in progress).

@@ -1,0 +1,1 @@
+//! Mass-spring oscillator test FMU (work in progress).

@@ -1,0 +1,5 @@
+//! Project tasks (`cargo xtask <task>`).
+fn main() {
+    eprintln!("xtask: not yet wired");
+    std::process::exit(2);
+}
