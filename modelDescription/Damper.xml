@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Damper" guid="{41a235f0-c184-5a70-918e-c8096a512252}" description="Linear damper F = -c v with velocity input (direct feedthrough)" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Damper" guid="{bcae3b3d-c402-5b60-a5ae-7020f5092229}" description="Linear damper F = -c v with velocity input (direct feedthrough)" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Damper" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
@@ -9,8 +9,8 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Informational messages of the model"/>
-    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (rejected steps)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning (always logged)"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard, rejected steps (always logged)"/>
     <Category name="logStatusError" description="Messages with status fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always logged)"/>
     <Category name="logCalls" description="Every FMI function call"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{22ab840c-0a16-5d3f-affa-1674e2c64fee}" description="Mass-spring oscillator m x&apos;&apos; = -k x + F, force input held constant over a step and integrated exactly" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Oscillator" guid="{90213cac-e35e-55f7-b746-b528ded2550f}" description="Mass-spring oscillator m x&apos;&apos; = -k x + F, force input held constant over a step and integrated exactly" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Oscillator" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -10,8 +10,8 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Informational messages of the model"/>
-    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (rejected steps)"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning (always logged)"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard, rejected steps (always logged)"/>
     <Category name="logStatusError" description="Messages with status fmi2Error (always logged)"/>
     <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always logged)"/>
     <Category name="logCalls" description="Every FMI function call"/>

@@ -9,9 +9,9 @@ use crate::types::{fmi2CallbackFunctions, fmi2Status};
 pub enum LogCategory {
     /// Informational messages of the model (initialization, step statistics).
     Events,
-    /// Messages logged with `fmi2Warning`.
+    /// Messages logged with `fmi2Warning`: always logged.
     Warning,
-    /// Messages logged with `fmi2Discard` (rejected steps).
+    /// Messages logged with `fmi2Discard` (rejected steps, with the reason): always logged.
     Discard,
     /// Messages logged with `fmi2Error` (illegal calls, bad values): always logged.
     Error,
@@ -48,8 +48,8 @@ impl LogCategory {
     pub fn description(self) -> &'static str {
         match self {
             Self::Events => "Informational messages of the model",
-            Self::Warning => "Messages with status fmi2Warning",
-            Self::Discard => "Messages with status fmi2Discard (rejected steps)",
+            Self::Warning => "Messages with status fmi2Warning (always logged)",
+            Self::Discard => "Messages with status fmi2Discard, rejected steps (always logged)",
             Self::Error => "Messages with status fmi2Error (always logged)",
             Self::Fatal => "Messages with status fmi2Fatal (always logged)",
             Self::Calls => "Every FMI function call",
@@ -115,7 +115,10 @@ impl Logger {
 
     /// Whether messages of a category would reach the environment.
     pub fn enabled(&self, category: LogCategory) -> bool {
-        matches!(category, LogCategory::Error | LogCategory::Fatal)
+        matches!(
+            category,
+            LogCategory::Warning | LogCategory::Discard | LogCategory::Error | LogCategory::Fatal
+        )
             || (self.logging_on && self.enabled[category.index()])
     }
 
