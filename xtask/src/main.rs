@@ -56,7 +56,13 @@ fn run(command: &mut Command) -> Result<Vec<u8>> {
 
 fn fmu_crates(root: &Path) -> Result<Vec<FmuCrate>> {
     let json = run(cargo()
-        .args(["metadata", "--format-version", "1", "--no-deps", "--manifest-path"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--manifest-path",
+        ])
         .arg(root.join("Cargo.toml")))?;
     let metadata: Value =
         serde_json::from_slice(&json).map_err(|e| format!("cargo metadata: {e}"))?;
@@ -78,7 +84,12 @@ fn fmu_crates(root: &Path) -> Result<Vec<FmuCrate>> {
             .iter()
             .find(|t| has_kind(t, "cdylib"))
             .and_then(|t| t["name"].as_str())
-            .ok_or_else(|| format!("{}: [package.metadata.fmu] needs a cdylib target", manifest.display()))?
+            .ok_or_else(|| {
+                format!(
+                    "{}: [package.metadata.fmu] needs a cdylib target",
+                    manifest.display()
+                )
+            })?
             .replace('-', "_");
         let describe_bin = targets
             .iter()
@@ -133,7 +144,11 @@ fn files_below(dir: &Path) -> Result<Vec<PathBuf>> {
             if path.is_dir() {
                 stack.push(path);
             } else {
-                out.push(path.strip_prefix(dir).map_err(|e| e.to_string())?.to_path_buf());
+                out.push(
+                    path.strip_prefix(dir)
+                        .map_err(|e| e.to_string())?
+                        .to_path_buf(),
+                );
             }
         }
     }
@@ -165,10 +180,14 @@ fn write_fmu(
     add(&format!("binaries/linux64/{identifier}.so"), &binary, 0o755)?;
     for relative in files_below(resources)? {
         let bytes = std::fs::read(resources.join(&relative)).map_err(|e| e.to_string())?;
-        let name = format!("resources/{}", relative.to_string_lossy().replace('\\', "/"));
+        let name = format!(
+            "resources/{}",
+            relative.to_string_lossy().replace('\\', "/")
+        );
         add(&name, &bytes, 0o644)?;
     }
-    zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     Ok(())
 }
 
@@ -194,7 +213,9 @@ fn package_fmus(root: &Path) -> Result<()> {
             let identifier = attribute(&xml, "modelIdentifier")
                 .ok_or_else(|| format!("{}: no modelIdentifier", c.package))?
                 .to_owned();
-            let checked_in = root.join("modelDescription").join(format!("{identifier}.xml"));
+            let checked_in = root
+                .join("modelDescription")
+                .join(format!("{identifier}.xml"));
             let current = std::fs::read_to_string(&checked_in).unwrap_or_default();
             if current != xml {
                 return Err(format!(
@@ -227,8 +248,9 @@ fn main() -> ExitCode {
     let task = std::env::args().nth(1);
     let result = match task.as_deref() {
         Some("fmu") => package_fmus(&workspace_root()),
-        _ => Err("usage: cargo xtask fmu    (build and package every FMU into target/fmu/)"
-            .to_owned()),
+        _ => Err(
+            "usage: cargo xtask fmu    (build and package every FMU into target/fmu/)".to_owned(),
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -265,7 +265,8 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
                     }
                 }
             }
-            comp.instance.set_debug_logging(logging_on != fmi2False, &list)
+            comp.instance
+                .set_debug_logging(logging_on != fmi2False, &list)
         })
     }
 }
@@ -394,7 +395,15 @@ macro_rules! get_set {
     };
 }
 
-get_set!(get_real, set_real, f64, "fmi2GetReal", "fmi2SetReal", get_real, set_real);
+get_set!(
+    get_real,
+    set_real,
+    f64,
+    "fmi2GetReal",
+    "fmi2SetReal",
+    get_real,
+    set_real
+);
 get_set!(
     get_integer,
     set_integer,
@@ -596,7 +605,10 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
 ///
 /// # Safety
 /// `c` a live component; `state` NULL or a valid pointer to NULL or a live handle.
-pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn free_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     const CALL: &str = "fmi2FreeFMUstate";
     // SAFETY: contract of this function.
     unsafe {
@@ -847,9 +859,9 @@ macro_rules! export_fmu {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         mod __metachron_fmi_exports {
             use super::*;
+            use ::std::ffi::{c_char, c_int};
             use $crate::ffi;
             use $crate::types::*;
-            use ::std::ffi::{c_char, c_int};
             type M = $model;
 
             #[unsafe(no_mangle)]
@@ -880,7 +892,9 @@ macro_rules! export_fmu {
                 logging_on: fmi2Boolean,
             ) -> fmi2Component {
                 unsafe {
-                    ffi::instantiate::<M>(name, fmu_type, guid, resources, functions, visible, logging_on)
+                    ffi::instantiate::<M>(
+                        name, fmu_type, guid, resources, functions, visible, logging_on,
+                    )
                 }
             }
             #[unsafe(no_mangle)]
@@ -897,7 +911,14 @@ macro_rules! export_fmu {
                 stop: fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    ffi::setup_experiment::<M>(c, tolerance_defined, tolerance, start, stop_defined, stop)
+                    ffi::setup_experiment::<M>(
+                        c,
+                        tolerance_defined,
+                        tolerance,
+                        start,
+                        stop_defined,
+                        stop,
+                    )
                 }
             }
             #[unsafe(no_mangle)]

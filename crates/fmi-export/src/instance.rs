@@ -308,9 +308,7 @@ impl<M: FmuModel> Instance<M> {
             let known: Vec<&str> = LogCategory::ALL.iter().map(|c| c.name()).collect();
             self.fail(
                 "fmi2SetDebugLogging",
-                &format!(
-                    "unknown log categories {unknown:?}; this FMU declares {known:?}"
-                ),
+                &format!("unknown log categories {unknown:?}; this FMU declares {known:?}"),
             )
         }
     }
@@ -342,7 +340,8 @@ impl<M: FmuModel> Instance<M> {
         self.time = start_time;
         self.last_successful_time = start_time;
         self.stop_time = stop_time;
-        self.model.setup_experiment(start_time, stop_time, tolerance);
+        self.model
+            .setup_experiment(start_time, stop_time, tolerance);
         fmi2Status::fmi2OK
     }
 
@@ -397,7 +396,12 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    fn lookup(&mut self, call: &'static str, vr: u32, type_name: &str) -> Result<usize, fmi2Status> {
+    fn lookup(
+        &mut self,
+        call: &'static str,
+        vr: u32,
+        type_name: &str,
+    ) -> Result<usize, fmi2Status> {
         let n = self.variables.len();
         match self.variables.get(vr as usize) {
             Some(v) if v.kind.name() == type_name => Ok(vr as usize),
@@ -411,7 +415,10 @@ impl<M: FmuModel> Instance<M> {
             }
             None => Err(self.fail(
                 call,
-                &format!("unknown value reference {vr}: this FMU has value references 0 to {}", n.saturating_sub(1)),
+                &format!(
+                    "unknown value reference {vr}: this FMU has value references 0 to {}",
+                    n.saturating_sub(1)
+                ),
             )),
         }
     }
@@ -748,11 +755,17 @@ impl<M: FmuModel> Instance<M> {
             Ok((guid, snapshot)) if guid == self.guid => Ok(snapshot),
             Ok((guid, _)) => Err(self.fail(
                 CALL,
-                &format!("the state was serialized by an FMU with GUID {guid}, not {}", self.guid),
+                &format!(
+                    "the state was serialized by an FMU with GUID {guid}, not {}",
+                    self.guid
+                ),
             )),
             Err(e) => Err(self.fail(
                 CALL,
-                &format!("{} bytes are not a serialized state of this FMU: {e}", bytes.len()),
+                &format!(
+                    "{} bytes are not a serialized state of this FMU: {e}",
+                    bytes.len()
+                ),
             )),
         }
     }

@@ -32,7 +32,9 @@ pub use variable::{Causality, Initial, Start, Variability, Variable, VariableTyp
 
 /// Generates the model description of `M` for the configuration in a resources directory
 /// (what the packager writes into the FMU, and what the checked-in copies must equal).
-pub fn describe<M: FmuModel>(resources: Option<&std::path::Path>) -> Result<ModelDescription, String> {
+pub fn describe<M: FmuModel>(
+    resources: Option<&std::path::Path>,
+) -> Result<ModelDescription, String> {
     let config = M::load_config(&Resources::new(resources.map(std::path::Path::to_path_buf)))
         .map_err(|e| e.to_string())?;
     model_description::<M>(&config)
@@ -73,7 +75,10 @@ pub fn check_checked_in<M: FmuModel>(
             .lines()
             .zip(generated.lines())
             .position(|(a, b)| a != b)
-            .map_or(current.lines().count().min(generated.lines().count()), |i| i)
+            .map_or(
+                current.lines().count().min(generated.lines().count()),
+                |i| i,
+            )
             + 1;
         Err(format!(
             "{} differs from the generated model description (first difference at line {line}); \

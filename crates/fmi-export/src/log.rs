@@ -118,8 +118,7 @@ impl Logger {
         matches!(
             category,
             LogCategory::Warning | LogCategory::Discard | LogCategory::Error | LogCategory::Fatal
-        )
-            || (self.logging_on && self.enabled[category.index()])
+        ) || (self.logging_on && self.enabled[category.index()])
     }
 
     /// Logs an informational message of the model (category `logEvents`).

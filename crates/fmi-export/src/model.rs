@@ -76,7 +76,10 @@ impl Resources {
     /// that names the file the FMU's resources must contain.
     pub fn require_toml<T: DeserializeOwned>(&self, file: &str) -> Result<T, ModelError> {
         self.read_toml(file)?.ok_or_else(|| ModelError::Config {
-            file: self.dir.as_ref().map_or_else(|| file.into(), |d| d.join(file)),
+            file: self
+                .dir
+                .as_ref()
+                .map_or_else(|| file.into(), |d| d.join(file)),
             message: format!("missing: the FMU's resources folder must contain {file}"),
         })
     }
@@ -161,8 +164,13 @@ impl fmt::Display for ModelError {
                 variable,
                 value,
                 expected,
-            } => write!(f, "variable '{variable}': value {value} is invalid, expected {expected}"),
-            Self::Solver { time, message } => write!(f, "solver failed at t = {time:e} s: {message}"),
+            } => write!(
+                f,
+                "variable '{variable}': value {value} is invalid, expected {expected}"
+            ),
+            Self::Solver { time, message } => {
+                write!(f, "solver failed at t = {time:e} s: {message}")
+            }
             Self::Fatal(message) => write!(f, "fatal: {message}"),
         }
     }
@@ -197,7 +205,12 @@ pub trait FmuModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     fn instantiate(config: &Self::Config, logger: &Logger) -> Result<Self, ModelError>;
 
     /// Called by `fmi2SetupExperiment` with the start time [s], stop time and tolerance.
-    fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>, tolerance: Option<f64>) {
+    fn setup_experiment(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+        tolerance: Option<f64>,
+    ) {
         let _ = (start_time, stop_time, tolerance);
     }
 
@@ -205,8 +218,7 @@ pub trait FmuModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     fn exit_initialization(&mut self, logger: &Logger) -> Result<(), ModelError>;
 
     /// Advances the model from `time` to `time + step` [s] with the inputs as set.
-    fn do_step(&mut self, time: f64, step: f64, logger: &Logger)
-    -> Result<StepResult, ModelError>;
+    fn do_step(&mut self, time: f64, step: f64, logger: &Logger) -> Result<StepResult, ModelError>;
 
     /// Reads a real variable.
     fn get_real(&self, vr: u32) -> f64;

@@ -46,7 +46,9 @@ impl FmuModel for Decay {
             Variable::real_parameter("y0", "initial value", None, 1.0),
             Variable::real_parameter("h_max", "largest step", Some("s"), 0.5).tunable(),
             Variable::real_parameter("t_end", "termination time", Some("s"), 100.0),
-            Variable::integer_parameter("n", "an integer", 3).min(1.0).max(10.0),
+            Variable::integer_parameter("n", "an integer", 3)
+                .min(1.0)
+                .max(10.0),
             Variable::boolean_parameter("flag", "a boolean", false),
             Variable::string_parameter("label", "a string", "hello"),
             Variable::real_input("u", "source", None, 0.0),
@@ -88,7 +90,9 @@ impl FmuModel for Decay {
         Ok(StepResult::Completed)
     }
     fn get_real(&self, vr: u32) -> f64 {
-        [self.a, self.y0, self.h_max, self.t_end, 0.0, 0.0, 0.0, self.u, self.y][vr as usize]
+        [
+            self.a, self.y0, self.h_max, self.t_end, 0.0, 0.0, 0.0, self.u, self.y,
+        ][vr as usize]
     }
     fn set_real(&mut self, vr: u32, v: f64) -> Result<(), ModelError> {
         if vr == 7 && v == 13.0 {
@@ -174,14 +178,17 @@ fn callbacks(messages: &Messages) -> fmi2CallbackFunctions {
     );
     // SAFETY: see `record`.
     let logger = unsafe {
-        std::mem::transmute::<Plain, unsafe extern "C" fn(
-            fmi2ComponentEnvironment,
-            fmi2String,
-            fmi2Status,
-            fmi2String,
-            fmi2String,
-            ...
-        )>(record)
+        std::mem::transmute::<
+            Plain,
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
+        >(record)
     };
     fmi2CallbackFunctions {
         logger: Some(logger),
@@ -228,7 +235,10 @@ impl Host {
     fn running() -> Host {
         let h = Host::new();
         unsafe {
-            assert_eq!(fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0), fmi2Status::fmi2OK);
+            assert_eq!(
+                fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0),
+                fmi2Status::fmi2OK
+            );
             assert_eq!(fmi2EnterInitializationMode(h.c), fmi2Status::fmi2OK);
             assert_eq!(fmi2ExitInitializationMode(h.c), fmi2Status::fmi2OK);
         }
@@ -250,7 +260,10 @@ impl Host {
 
     fn get(&self, vr: u32) -> f64 {
         let mut v = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) }, fmi2Status::fmi2OK);
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) },
+            fmi2Status::fmi2OK
+        );
         v
     }
 
@@ -273,7 +286,10 @@ impl Drop for Host {
 #[test]
 fn exports_report_version_and_platform() {
     assert_eq!(unsafe { CStr::from_ptr(fmi2GetVersion()) }, c"2.0");
-    assert_eq!(unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) }, c"default");
+    assert_eq!(
+        unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) },
+        c"default"
+    );
 }
 
 #[test]
@@ -295,69 +311,135 @@ fn a_legal_run_integrates_exactly() {
 fn calls_in_the_wrong_state_are_errors() {
     let h = Host::new();
     assert_eq!(h.step(0.0, 0.1), fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("fmi2DoStep: illegal call sequence"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("fmi2DoStep: illegal call sequence")
+    );
     // After an error only reset (or free) helps; reset brings back a usable instance.
-    assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, fmi2Status::fmi2Error);
+    assert_eq!(
+        unsafe { fmi2EnterInitializationMode(h.c) },
+        fmi2Status::fmi2Error
+    );
     assert!(h.last(fmi2Status::fmi2Error).contains("state 'error'"));
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2Status::fmi2OK);
-    assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("not allowed in state 'instantiated'"));
+    assert_eq!(
+        unsafe { fmi2ExitInitializationMode(h.c) },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("not allowed in state 'instantiated'")
+    );
 
     let h = Host::running();
-    assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0) }, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("fmi2SetupExperiment"));
+    assert_eq!(
+        unsafe { fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0) },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("fmi2SetupExperiment")
+    );
 }
 
 #[test]
 fn unknown_value_references_and_wrong_types_are_errors() {
     let h = Host::running();
     let (vr, mut v) = (99u32, 0.0);
-    assert_eq!(unsafe { fmi2GetReal(h.c, &vr, 1, &mut v) }, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("unknown value reference 99"));
+    assert_eq!(
+        unsafe { fmi2GetReal(h.c, &vr, 1, &mut v) },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("unknown value reference 99")
+    );
 
     let h = Host::running();
     let mut i: c_int = 0;
-    assert_eq!(unsafe { fmi2GetInteger(h.c, &Y, 1, &mut i) }, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("'y', a Real variable, not Integer"));
+    assert_eq!(
+        unsafe { fmi2GetInteger(h.c, &Y, 1, &mut i) },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("'y', a Real variable, not Integer")
+    );
 }
 
 #[test]
 fn null_pointers_are_errors() {
-    assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 0) }, fmi2Status::fmi2Error);
+    assert_eq!(
+        unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 0.1, 0) },
+        fmi2Status::fmi2Error
+    );
     let h = Host::running();
-    assert_eq!(unsafe { fmi2GetReal(h.c, &Y, 1, std::ptr::null_mut()) }, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("argument 'value' is NULL but its length is 1"));
+    assert_eq!(
+        unsafe { fmi2GetReal(h.c, &Y, 1, std::ptr::null_mut()) },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("argument 'value' is NULL but its length is 1")
+    );
 
     let h = Host::running();
-    assert_eq!(unsafe { fmi2SetReal(h.c, std::ptr::null(), 2, [1.0, 2.0].as_ptr()) }, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("argument 'vr' is NULL"));
+    assert_eq!(
+        unsafe { fmi2SetReal(h.c, std::ptr::null(), 2, [1.0, 2.0].as_ptr()) },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("argument 'vr' is NULL")
+    );
 
     let h = Host::running();
-    assert_eq!(unsafe { fmi2GetFMUstate(h.c, std::ptr::null_mut()) }, fmi2Status::fmi2Error);
+    assert_eq!(
+        unsafe { fmi2GetFMUstate(h.c, std::ptr::null_mut()) },
+        fmi2Status::fmi2Error
+    );
     assert!(h.last(fmi2Status::fmi2Error).contains("'FMUstate' is NULL"));
 
     let h = Host::running();
-    assert_eq!(unsafe { fmi2SetDebugLogging(h.c, 1, 1, std::ptr::null()) }, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("'categories' is NULL"));
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(h.c, 1, 1, std::ptr::null()) },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("'categories' is NULL")
+    );
 
     // Zero-length arrays may be NULL.
     let h = Host::running();
-    assert_eq!(unsafe { fmi2GetReal(h.c, std::ptr::null(), 0, std::ptr::null_mut()) }, fmi2Status::fmi2OK);
+    assert_eq!(
+        unsafe { fmi2GetReal(h.c, std::ptr::null(), 0, std::ptr::null_mut()) },
+        fmi2Status::fmi2OK
+    );
 }
 
 #[test]
 fn wrong_array_lengths_are_errors() {
     let h = Host::running();
     let mut state: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut state) }, fmi2Status::fmi2OK);
+    assert_eq!(
+        unsafe { fmi2GetFMUstate(h.c, &mut state) },
+        fmi2Status::fmi2OK
+    );
     let mut size = 0usize;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(h.c, state, &mut size) }, fmi2Status::fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(h.c, state, &mut size) },
+        fmi2Status::fmi2OK
+    );
     let mut buffer = vec![0 as c_char; size + 8];
     assert_eq!(
         unsafe { fmi2SerializeFMUstate(h.c, state, buffer.as_mut_ptr(), size - 1) },
         fmi2Status::fmi2Error
     );
-    assert!(h.last(fmi2Status::fmi2Error).contains(&format!("size = {} bytes", size - 1)));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains(&format!("size = {} bytes", size - 1))
+    );
     unsafe { fmi2FreeFMUstate(h.c, &mut state) };
 
     // A truncated buffer does not deserialize into a state.
@@ -373,29 +455,47 @@ fn wrong_array_lengths_are_errors() {
         unsafe { fmi2DeSerializeFMUstate(h.c, buffer.as_ptr(), size / 2, &mut copy) },
         fmi2Status::fmi2Error
     );
-    assert!(h.last(fmi2Status::fmi2Error).contains("are not a serialized state of this FMU"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("are not a serialized state of this FMU")
+    );
     assert!(copy.is_null());
     unsafe { fmi2FreeFMUstate(h.c, &mut state) };
 
     let h = Host::running();
     let cats = [c"logNoSuchThing".as_ptr()];
-    assert_eq!(unsafe { fmi2SetDebugLogging(h.c, 1, 1, cats.as_ptr()) }, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("unknown log categories [\"logNoSuchThing\"]"));
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(h.c, 1, 1, cats.as_ptr()) },
+        fmi2Status::fmi2Error
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("unknown log categories [\"logNoSuchThing\"]")
+    );
 }
 
 #[test]
 fn forbidden_values_are_errors() {
     let h = Host::running();
     assert_eq!(h.set(U, f64::NAN), fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("'u' (value reference 7): NaN is invalid, expected a finite number"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("'u' (value reference 7): NaN is invalid, expected a finite number")
+    );
 
     let h = Host::new();
     assert_eq!(h.set(A, -1.0), fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("expected a value in [0e0, inf]"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("expected a value in [0e0, inf]")
+    );
 
     let h = Host::new();
     let v: c_int = 11;
-    assert_eq!(unsafe { fmi2SetInteger(h.c, &N, 1, &v) }, fmi2Status::fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SetInteger(h.c, &N, 1, &v) },
+        fmi2Status::fmi2Error
+    );
     assert!(h.last(fmi2Status::fmi2Error).contains("'n': 11 is outside"));
 }
 
@@ -403,11 +503,21 @@ fn forbidden_values_are_errors() {
 fn variables_are_settable_only_when_the_standard_allows() {
     let h = Host::running();
     assert_eq!(h.set(Y, 1.0), fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("'y' (causality Output"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("'y' (causality Output")
+    );
 
     let h = Host::running();
-    assert_eq!(h.set(A, 1.0), fmi2Status::fmi2Error, "a fixed parameter after initialization");
-    assert!(h.last(fmi2Status::fmi2Error).contains("cannot be set in state 'step complete'"));
+    assert_eq!(
+        h.set(A, 1.0),
+        fmi2Status::fmi2Error,
+        "a fixed parameter after initialization"
+    );
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("cannot be set in state 'step complete'")
+    );
 
     let h = Host::running();
     assert_eq!(h.set(H_MAX, 1.0), fmi2Status::fmi2OK, "a tunable parameter");
@@ -422,7 +532,10 @@ fn integer_boolean_and_string_values_round_trip() {
     unsafe {
         assert_eq!(fmi2SetInteger(h.c, &N, 1, &n), fmi2Status::fmi2OK);
         assert_eq!(fmi2SetBoolean(h.c, &FLAG, 1, &flag), fmi2Status::fmi2OK);
-        assert_eq!(fmi2SetString(h.c, &LABEL, 1, &label.as_ptr()), fmi2Status::fmi2OK);
+        assert_eq!(
+            fmi2SetString(h.c, &LABEL, 1, &label.as_ptr()),
+            fmi2Status::fmi2OK
+        );
         assert_eq!(fmi2EnterInitializationMode(h.c), fmi2Status::fmi2OK);
         let (mut n, mut flag, mut s) = (0 as c_int, fmi2False, std::ptr::null());
         assert_eq!(fmi2GetInteger(h.c, &N, 1, &mut n), fmi2Status::fmi2OK);
@@ -436,17 +549,26 @@ fn integer_boolean_and_string_values_round_trip() {
 fn instantiate_refuses_a_wrong_guid_or_type() {
     let h = Host::try_new(c"{00000000-0000-0000-0000-000000000000}", 1);
     assert!(h.c.is_null());
-    assert!(h.last(fmi2Status::fmi2Error).contains("does not match this FMU's GUID"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("does not match this FMU's GUID")
+    );
     let h = Host::try_new(&guid(), 0);
     assert!(h.c.is_null());
-    assert!(h.last(fmi2Status::fmi2Error).contains("supports only co-simulation"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("supports only co-simulation")
+    );
 }
 
 #[test]
 fn a_panic_becomes_fatal_and_is_logged() {
     let h = Host::running();
     assert_eq!(h.set(U, 13.0), fmi2Status::fmi2Fatal);
-    assert!(h.last(fmi2Status::fmi2Fatal).contains("internal error (panic): deliberate bug"));
+    assert!(
+        h.last(fmi2Status::fmi2Fatal)
+            .contains("internal error (panic): deliberate bug")
+    );
     assert_eq!(h.step(0.0, 0.1), fmi2Status::fmi2Fatal);
 }
 
@@ -471,7 +593,10 @@ fn state_round_trip_is_bit_identical() {
         0.05 + 0.06 + 0.07 + 0.05 + 0.06
     };
     let mut state: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(h.c, &mut state) }, fmi2Status::fmi2OK);
+    assert_eq!(
+        unsafe { fmi2GetFMUstate(h.c, &mut state) },
+        fmi2Status::fmi2OK
+    );
     let first = trajectory(&h, t0, 20);
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, state) }, fmi2Status::fmi2OK);
     let again = trajectory(&h, t0, 20);
@@ -479,13 +604,26 @@ fn state_round_trip_is_bit_identical() {
 
     // Through serialization, into another instance.
     let mut size = 0usize;
-    unsafe { assert_eq!(fmi2SerializedFMUstateSize(h.c, state, &mut size), fmi2Status::fmi2OK) };
+    unsafe {
+        assert_eq!(
+            fmi2SerializedFMUstateSize(h.c, state, &mut size),
+            fmi2Status::fmi2OK
+        )
+    };
     let mut bytes = vec![0 as c_char; size];
-    unsafe { assert_eq!(fmi2SerializeFMUstate(h.c, state, bytes.as_mut_ptr(), size), fmi2Status::fmi2OK) };
+    unsafe {
+        assert_eq!(
+            fmi2SerializeFMUstate(h.c, state, bytes.as_mut_ptr(), size),
+            fmi2Status::fmi2OK
+        )
+    };
     let other = Host::running();
     let mut restored: fmi2FMUstate = std::ptr::null_mut();
     unsafe {
-        assert_eq!(fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut restored), fmi2Status::fmi2OK);
+        assert_eq!(
+            fmi2DeSerializeFMUstate(other.c, bytes.as_ptr(), size, &mut restored),
+            fmi2Status::fmi2OK
+        );
         assert_eq!(fmi2SetFMUstate(other.c, restored), fmi2Status::fmi2OK);
     }
     assert_eq!(trajectory(&other, t0, 20), first);
@@ -503,14 +641,30 @@ fn a_rejected_step_is_a_discard_and_can_be_retried_from_a_state() {
     unsafe { fmi2GetFMUstate(h.c, &mut state) };
     assert_eq!(h.step(0.0, 0.1), fmi2Status::fmi2OK);
     assert_eq!(h.step(0.1, 1.0), fmi2Status::fmi2Discard);
-    assert!(h.log().last().unwrap().2.contains("step rejected at t = 1e-1 s: step 1 s exceeds h_max"));
+    assert!(
+        h.log()
+            .last()
+            .unwrap()
+            .2
+            .contains("step rejected at t = 1e-1 s: step 1 s exceeds h_max")
+    );
     let (mut last, mut terminated) = (f64::NAN, fmi2True);
     unsafe {
-        assert_eq!(fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut last), fmi2Status::fmi2OK);
-        assert_eq!(fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut terminated), fmi2Status::fmi2OK);
+        assert_eq!(
+            fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut last),
+            fmi2Status::fmi2OK
+        );
+        assert_eq!(
+            fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut terminated),
+            fmi2Status::fmi2OK
+        );
     }
     assert_eq!((last, terminated), (0.1, fmi2False));
-    assert_eq!(h.step(0.1, 0.1), fmi2Status::fmi2Error, "no step after a discard");
+    assert_eq!(
+        h.step(0.1, 0.1),
+        fmi2Status::fmi2Error,
+        "no step after a discard"
+    );
     // Roll back and go on with smaller steps.
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, state) }, fmi2Status::fmi2OK);
     assert_eq!(h.step(0.0, 0.5), fmi2Status::fmi2OK);
@@ -519,11 +673,6 @@ fn a_rejected_step_is_a_discard_and_can_be_retried_from_a_state() {
 
 #[test]
 fn the_model_can_ask_to_terminate() {
-    let h = Host::new();
-    unsafe {
-        fmi2EnterInitializationMode(h.c);
-        fmi2ExitInitializationMode(h.c);
-    }
     // t_end is fixed: set it before initialization in a fresh instance.
     let h2 = Host::new();
     assert_eq!(h2.set(T_END, 0.2), fmi2Status::fmi2OK);
@@ -538,28 +687,34 @@ fn the_model_can_ask_to_terminate() {
     unsafe { fmi2GetBooleanStatus(h2.c, fmi2Terminated, &mut terminated) };
     assert_eq!(terminated, fmi2True);
     assert_eq!(unsafe { fmi2Terminate(h2.c) }, fmi2Status::fmi2OK);
-    drop(h);
 }
 
 #[test]
 fn steps_must_start_at_the_fmu_time_and_be_positive() {
     let h = Host::running();
     assert_eq!(h.step(0.5, 0.1), fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("does not match the FMU time"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("does not match the FMU time")
+    );
     let h = Host::running();
     assert_eq!(h.step(0.0, 0.0), fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("must be a positive finite number"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("must be a positive finite number")
+    );
 }
 
 #[test]
 fn unsupported_functions_are_errors_with_a_reason() {
     let h = Host::running();
     let mut v = 0.0;
-    let status = unsafe {
-        fmi2GetDirectionalDerivative(h.c, &Y, 1, &U, 1, &1.0, &mut v)
-    };
+    let status = unsafe { fmi2GetDirectionalDerivative(h.c, &Y, 1, &U, 1, &1.0, &mut v) };
     assert_eq!(status, fmi2Status::fmi2Error);
-    assert!(h.last(fmi2Status::fmi2Error).contains("providesDirectionalDerivative = false"));
+    assert!(
+        h.last(fmi2Status::fmi2Error)
+            .contains("providesDirectionalDerivative = false")
+    );
     let h = Host::running();
     assert_eq!(unsafe { fmi2CancelStep(h.c) }, fmi2Status::fmi2Error);
     assert!(h.last(fmi2Status::fmi2Error).contains("never asynchronous"));

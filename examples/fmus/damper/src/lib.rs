@@ -49,8 +49,7 @@ impl FmuModel for Damper {
 
     fn variables(c: &Config) -> Vec<Variable> {
         vec![
-            Variable::real_parameter("c", "Damping coefficient", Some("N.s/m"), c.damping)
-                .min(0.0),
+            Variable::real_parameter("c", "Damping coefficient", Some("N.s/m"), c.damping).min(0.0),
             Variable::real_input("v", "Velocity of the damped body", Some("m/s"), 0.0),
             Variable::real_output("F", "Damping force on the body, -c v", Some("N"))
                 .depends_on(["v"]),
