@@ -19,11 +19,11 @@ pub struct ModelInfo {
     pub model_identifier: String,
     /// One-paragraph description.
     pub description: String,
-    /// `DefaultExperiment`: start time [s].
+    /// `DefaultExperiment`: start time \[s\].
     pub start_time: f64,
-    /// `DefaultExperiment`: stop time [s].
+    /// `DefaultExperiment`: stop time \[s\].
     pub stop_time: f64,
-    /// `DefaultExperiment`: communication step size [s].
+    /// `DefaultExperiment`: communication step size \[s\].
     pub step_size: f64,
 }
 
@@ -105,7 +105,7 @@ pub enum ModelError {
     /// were exceeded); the master may restore a state and retry with a smaller step.
     /// Maps to `fmi2Discard`.
     StepRejected {
-        /// Time at which the problem occurred [s].
+        /// Time at which the problem occurred \[s\].
         time: f64,
         /// What went wrong, where.
         reason: String,
@@ -129,7 +129,7 @@ pub enum ModelError {
     /// The model's computation failed in a way a smaller step will not cure (NaN, blow-up).
     /// Maps to `fmi2Error`.
     Solver {
-        /// Time [s].
+        /// Time \[s\].
         time: f64,
         /// Where and what.
         message: String,
@@ -204,7 +204,7 @@ pub trait FmuModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// A new instance with every variable at its start value.
     fn instantiate(config: &Self::Config, logger: &Logger) -> Result<Self, ModelError>;
 
-    /// Called by `fmi2SetupExperiment` with the start time [s], stop time and tolerance.
+    /// Called by `fmi2SetupExperiment` with the start time \[s\], stop time and tolerance.
     fn setup_experiment(
         &mut self,
         start_time: f64,
@@ -217,7 +217,7 @@ pub trait FmuModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Computes calculated variables from the parameters at the end of initialization.
     fn exit_initialization(&mut self, logger: &Logger) -> Result<(), ModelError>;
 
-    /// Advances the model from `time` to `time + step` [s] with the inputs as set.
+    /// Advances the model from `time` to `time + step` \[s\] with the inputs as set.
     fn do_step(&mut self, time: f64, step: f64, logger: &Logger) -> Result<StepResult, ModelError>;
 
     /// Reads a real variable.

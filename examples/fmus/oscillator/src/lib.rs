@@ -10,13 +10,13 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Config {
-    /// Mass m [kg].
+    /// Mass m \[kg\].
     pub mass: f64,
-    /// Spring stiffness k [N/m].
+    /// Spring stiffness k \[N/m\].
     pub stiffness: f64,
-    /// Initial position [m].
+    /// Initial position \[m\].
     pub x0: f64,
-    /// Initial velocity [m/s].
+    /// Initial velocity \[m/s\].
     pub v0: f64,
 }
 
