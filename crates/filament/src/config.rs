@@ -119,19 +119,24 @@ impl IntegrationParameters {
 }
 
 impl ActiveMoment {
-    /// The airway preset beat at 14 Hz: a moment wave of one wavelength per cilium length
-    /// (k = 2 pi / L), amplitude decreasing linearly from base to tip, plus a static moment that
-    /// tilts the beat towards +y. The amplitudes are scaled by EI/L and were chosen (not fitted)
-    /// so that in Lighthill drag in water the tip sweeps about one cilium length, the order of
-    /// the Fulford-Blake shape in shared/reference (tip sweep about 1.2 L); a least-squares fit
-    /// to that shape (paper Section 3.4) is future work.
+    /// The airway preset beat at 14 Hz: a moment wave of wavelength 4L/3 (k = 1.5 pi / L)
+    /// travelling base to tip, amplitude falling linearly from 6 EI/L at the base to 1 EI/L at
+    /// the tip, plus a static moment 2 EI/L at the base falling to 0 at the tip, which biases
+    /// the beat towards +y. The numbers were chosen, not fitted: with [`RftConfig::airway`]
+    /// drag the periodic beat (reached after two cycles) has the tip between 0.25 L and 0.98 L
+    /// above the wall, sweeping 0.8 L in y, with the effective stroke (tip moving +y) taking
+    /// 39% of the cycle and a positive mean flux along +y; the Fulford-Blake shape in
+    /// shared/reference sweeps 1.2 L. The paper's least-squares fit to an observed shape
+    /// (Section 3.4) is future work.
+    ///
+    /// [`RftConfig::airway`]: crate::rft::RftConfig::airway
     pub fn airway(params: &FilamentParams) -> Self {
         let scale = params.bending_rigidity / params.length;
         Self {
             frequency: AIRWAY_BEAT_FREQUENCY,
-            wavenumber: 2.0 * std::f64::consts::PI / params.length,
-            amplitude: vec![4.0 * scale, 1.0 * scale],
-            mean: vec![1.0 * scale, 0.0],
+            wavenumber: 1.5 * std::f64::consts::PI / params.length,
+            amplitude: vec![6.0 * scale, 1.0 * scale],
+            mean: vec![2.0 * scale, 0.0],
         }
     }
 

@@ -35,6 +35,9 @@ use crate::config::{ActiveMoment, FilamentConfig};
 use crate::error::FilamentError;
 use crate::linalg::{DenseMatrix, ZeroPivot};
 
+/// Largest Newton increment of any angle per iteration [rad].
+const MAX_ANGLE_INCREMENT: f64 = 0.5;
+
 /// A 3-vector [x, y, z] in the interface coordinates (x wall-normal, y effective stroke).
 pub type Vec3 = [f64; 3];
 /// A 3x3 tensor, row-major: `m[a][b]` is row a, column b.
@@ -151,6 +154,12 @@ impl FilamentState {
             history: None,
             active_power: 0.0,
         })
+    }
+
+    /// The same state without its BDF2 history: the next step is a backward Euler step.
+    pub fn without_history(mut self) -> Self {
+        self.history = None;
+        self
     }
 
     /// Simulated time [s].
@@ -431,10 +440,14 @@ impl Filament {
             if !increment.is_finite() {
                 break;
             }
+            // Damped Newton: an increment larger than MAX_ANGLE_INCREMENT is scaled down to it,
+            // which keeps the iteration inside the region where the trigonometry is
+            // well-approximated by its linearisation (a cheap trust region).
+            let scale = (MAX_ANGLE_INCREMENT / increment).min(1.0);
             for (th, d) in theta.iter_mut().zip(&ws.rhs) {
-                *th -= d;
+                *th -= scale * d;
             }
-            if increment < ip.newton_tolerance {
+            if scale == 1.0 && increment < ip.newton_tolerance {
                 converged = Some(iter);
                 break;
             }

@@ -1,0 +1,115 @@
+//! Temporal convergence: observed order of the filament integrator (variable-step BDF2) and of
+//! the implicit-resistance coupling scheme, against a refined reference solution.
+
+use metachron_filament::{
+    BeatScenario, CoupledRow, CouplingScheme, Filament, FilamentConfig, FilamentState, Mat3,
+    NodeLoads, ResistiveForceTheory, Vec3,
+};
+
+/// Filament alone with a fixed isotropic node resistance (normal RFT coefficient), driven by the
+/// airway active moment from rest for `t_end`; returns node positions at `t_end`.
+fn filament_alone(t_end: f64, steps: usize) -> Vec<Vec3> {
+    let filament = Filament::new(FilamentConfig::airway()).unwrap();
+    let zeta = ResistiveForceTheory::new(metachron_filament::RftConfig::airway())
+        .unwrap()
+        .zeta_normal();
+    let resistance: Vec<Mat3> = filament
+        .node_lengths()
+        .iter()
+        .map(|l| {
+            let r = zeta * l;
+            [[r, 0.0, 0.0], [0.0, r, 0.0], [0.0, 0.0, r]]
+        })
+        .collect();
+    let force = vec![[0.0; 3]; filament.nodes()];
+    let loads = NodeLoads {
+        force: &force,
+        resistance: Some(&resistance),
+    };
+    let mut state = FilamentState::new(&filament, [0.0; 3], 0.0, 0.0).unwrap();
+    // Leave the impulsive start behind (its unresolved fast transients): one cycle with fine
+    // steps, then start the study from a smooth, moving state. The history is dropped so every
+    // run begins with the same backward Euler step.
+    let warm = 1.0 / 14.0 / 4000.0;
+    for _ in 0..4000 {
+        filament.step(&mut state, warm, &loads).unwrap();
+    }
+    let mut state = state.without_history();
+    let dt = t_end / steps as f64;
+    for _ in 0..steps {
+        filament.step(&mut state, dt, &loads).unwrap();
+    }
+    state.positions().to_vec()
+}
+
+/// Coupled with RFT through the implicit-resistance interface, from rest for `t_end`.
+fn coupled(t_end: f64, steps: usize) -> Vec<Vec3> {
+    let sc = BeatScenario::airway(1);
+    let filament = Filament::new(sc.filament).unwrap();
+    let fluid = ResistiveForceTheory::new(sc.fluid).unwrap();
+    let mut row =
+        CoupledRow::new(filament, fluid, &sc.row, CouplingScheme::ImplicitResistance).unwrap();
+    let dt = t_end / steps as f64;
+    for _ in 0..steps {
+        row.step(dt).unwrap();
+    }
+    row.cilia()[0].state.positions().to_vec()
+}
+
+fn max_distance(a: &[Vec3], b: &[Vec3]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(p, q)| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt())
+        .fold(0.0, f64::max)
+}
+
+/// Errors at the given step counts against the reference, relative to L, and observed orders.
+fn study(
+    run: impl Fn(f64, usize) -> Vec<Vec3>,
+    t_end: f64,
+    steps: &[usize],
+    reference: usize,
+) -> Vec<f64> {
+    let length = FilamentConfig::airway().filament.length;
+    let r = run(t_end, reference);
+    let errors: Vec<f64> = steps
+        .iter()
+        .map(|&n| max_distance(&run(t_end, n), &r) / length)
+        .collect();
+    let mut orders = Vec::new();
+    for (w, n) in errors.windows(2).zip(steps.windows(2)) {
+        let order = (w[0] / w[1]).ln() / (n[1] as f64 / n[0] as f64).ln();
+        println!(
+            "steps {:5} -> {:5}: error/L {:.3e} -> {:.3e}, observed order {order:.3}",
+            n[0], n[1], w[0], w[1]
+        );
+        orders.push(order);
+    }
+    orders
+}
+
+#[test]
+fn filament_integrator_is_second_order_in_time() {
+    // Half a beat cycle at 14 Hz, from rest.
+    let t_end = 0.5 / 14.0;
+    let orders = study(filament_alone, t_end, &[50, 100, 200, 400], 12800);
+    // Pre-asymptotic at 50 steps (order 2.17), approaching 2 from above.
+    for order in &orders {
+        assert!((order - 2.0).abs() < 0.2, "observed order {order}");
+    }
+    let finest = orders[orders.len() - 1];
+    assert!(
+        (finest - 2.0).abs() < 0.1,
+        "observed order {finest} on the finest pair"
+    );
+}
+
+#[test]
+fn implicit_resistance_coupling_is_first_order_in_the_communication_step() {
+    // One beat cycle, from rest.
+    let t_end = 1.0 / 14.0;
+    let orders = study(coupled, t_end, &[50, 100, 200, 400], 12800);
+    for order in orders {
+        assert!((order - 1.0).abs() < 0.15, "observed order {order}");
+    }
+}
