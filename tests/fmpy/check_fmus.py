@@ -1,0 +1,91 @@
+"""Independent checks of every packaged FMU with fmpy (run by tests/run.sh).
+
+For each target/fmu/*.fmu:
+  1. fmpy's validator (schema + semantic checks) reports no problems;
+  2. fmpy.simulate_fmu runs it alone from its default experiment, with finite results;
+  3. through fmpy's FMU2Slave: get an FMU state, step on, restore it (also through
+     serialize/deserialize) and step again: the outputs are bit-identical.
+Exits non-zero on the first failure, naming the FMU and the check.
+"""
+
+import glob
+import math
+import os
+import sys
+
+import fmpy
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+
+def fail(fmu, what):
+    print(f"FAIL {os.path.basename(fmu)}: {what}", file=sys.stderr)
+    sys.exit(1)
+
+
+def check_state_round_trip(fmu):
+    md = fmpy.read_model_description(fmu)
+    outputs = [v.valueReference for v in md.modelVariables if v.causality == "output"
+               and v.type == "Real"]
+    inputs = [v.valueReference for v in md.modelVariables if v.causality == "input"
+              and v.type == "Real"]
+    unzipdir = fmpy.extract(fmu)
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="check")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    h = float(md.defaultExperiment.stepSize)
+
+    def run(t, n):
+        rows = []
+        for i in range(n):
+            if inputs:
+                slave.setReal(inputs, [0.1 * math.sin(i)] * len(inputs))
+            slave.doStep(t, h)
+            t += h
+            rows.append(tuple(slave.getReal(outputs)))
+        return rows
+
+    run(0.0, 5)
+    t0 = 5 * h
+    state = slave.getFMUstate()
+    first = run(t0, 10)
+    slave.setFMUstate(state)
+    again = run(t0, 10)
+    if first != again:
+        fail(fmu, "restoring an FMU state and stepping again does not repeat the outputs")
+    blob = slave.serializeFMUstate(state)
+    restored = slave.deSerializeFMUstate(blob)
+    slave.setFMUstate(restored)
+    if run(t0, 10) != first:
+        fail(fmu, "restoring a serialized FMU state does not repeat the outputs")
+    slave.freeFMUstate(state)
+    slave.freeFMUstate(restored)
+    slave.terminate()
+    slave.freeInstance()
+    return len(blob)
+
+
+def main():
+    fmus = sorted(glob.glob(os.path.join(sys.argv[1] if len(sys.argv) > 1 else "target/fmu",
+                                         "*.fmu")))
+    if not fmus:
+        print("no FMUs found: run `cargo xtask fmu` first", file=sys.stderr)
+        sys.exit(1)
+    for fmu in fmus:
+        problems = validate_fmu(fmu)
+        if problems:
+            fail(fmu, "fmpy validate: " + "; ".join(problems))
+        result = fmpy.simulate_fmu(fmu)
+        for name in result.dtype.names:
+            if not all(math.isfinite(x) for x in result[name]):
+                fail(fmu, f"simulate_fmu gives non-finite values of {name}")
+        size = check_state_round_trip(fmu)
+        print(f"ok {os.path.basename(fmu)}: valid, simulated {len(result)} rows, "
+              f"state round trip bit-identical ({size} bytes serialized)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The test command of metachron (README "Run all tests"): on a fresh machine with only the
+# Rust toolchain and Python 3.11 it installs what it needs (a Python venv with pinned fmpy in
+# .venv), then runs every check. Any failure stops it with a non-zero exit code.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+step() { printf '\n=== %s\n' "$*"; }
+
+step "format, lints, docs"
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+
+step "package the FMUs (cargo xtask fmu), twice: the archives must be byte-for-byte identical"
+cargo xtask fmu
+sha256sum target/fmu/*.fmu > target/fmu.sha256
+cargo xtask fmu
+sha256sum --check --quiet target/fmu.sha256
+
+step "python venv with pinned fmpy"
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy" 2>/dev/null; then
+  python3 -m venv .venv
+  .venv/bin/pip install --quiet --disable-pip-version-check -r tests/fmpy/requirements.txt
+fi
+export METACHRON_PYTHON="$PWD/.venv/bin/python"
+
+step "fmpy: validate, simulate alone, state round trip of every FMU"
+for fmu in target/fmu/*.fmu; do .venv/bin/fmpy validate "$fmu"; done
+.venv/bin/python tests/fmpy/check_fmus.py target/fmu
+
+step "cargo test (release: the tests run physics)"
+cargo test --workspace --release
+
+step "benchmarks compile"
+cargo bench --workspace --no-run --quiet
+
+echo
+echo "all checks passed"
