@@ -1,0 +1,443 @@
+//! The projection time step of Sections 4.1-4.2 (eq. 13 and eq. 15) and the run loop.
+//!
+//! One step from $t^n$ to $t^{n+1}$:
+//! 1. imposed face velocities are written into $\vec v^n$, $\vec a^n$ (overset coupling);
+//! 2. CFL check on $\vec v^n$;
+//! 3. the viscoelastic stress is advanced with the extrapolated velocity
+//!    $\vec v^{n+1/2} = \tfrac32\vec v^n - \tfrac12\vec v^{n-1}$, giving
+//!    $\tau^{n+1/2} = \tfrac12(\tau^n + \tau^{n+1})$;
+//! 4. Crank-Nicolson for the gauge velocity,
+//!    $\rho(\vec a^{n+1}-\vec a^n)/\Delta t + \rho\,[\tfrac32 N^n - \tfrac12 N^{n-1}]
+//!    = \tfrac12 L_\mu(\vec a^n + \vec a^{n+1}) + \nabla\cdot\tau^{n+1/2} + \vec f$,
+//!    with $N = (\vec v\cdot\nabla)\vec v$ in the mucus and the tangential wall value
+//!    $\vec a_T^{n+1} = \vec V_T - (2\partial_T\phi^n - \partial_T\phi^{n-1})$ (eq. 15);
+//! 5. $\nabla_h^2\phi^{n+1} = -\nabla_h\cdot\vec a^{n+1}$ by the FFT solver,
+//!    $\vec v^{n+1} = \vec a^{n+1} + \nabla_h\phi^{n+1}$ (eq. 13);
+//! 6. pressure $p^{n+1/2} = -\rho(\phi^{n+1}-\phi^n)/\Delta t + \mu\nabla_h^2\phi^{n+1/2}$;
+//! 7. NaN checks.
+
+use crate::error::AslError;
+use crate::field::{Field, VectorField};
+use crate::grid::{CartesianGrid, Center};
+use crate::model::{AslModel, AslParameters, BottomBoundary, TopBoundary};
+use crate::operators::{convective_term, divergence, gradient};
+use crate::poisson::{PoissonSolver, XLineOperator};
+use crate::stokes::{TangentialCondition, ViscousOperator};
+use rayon::prelude::*;
+
+/// Solvers and work arrays of the projection scheme, planned once per grid.
+#[derive(Debug)]
+pub struct ProjectionStepper {
+    poisson: PoissonSolver,
+    viscous_normal: ViscousOperator,
+    viscous_tangential: ViscousOperator,
+    crank_nicolson: Option<(f64, XLineOperator, XLineOperator)>,
+    rhs: VectorField,
+    convection: VectorField,
+    polymer: VectorField,
+    divergence: Field<Center>,
+    new_bottom: [Vec<f64>; 2],
+    new_lid: [Vec<f64>; 2],
+}
+
+impl ProjectionStepper {
+    /// Plans the solvers for `model`.
+    pub fn new(model: &AslModel) -> Self {
+        let g = &model.grid;
+        let p = &model.params;
+        let bottom = match p.bottom {
+            BottomBoundary::NoSlip => TangentialCondition::Dirichlet,
+            BottomBoundary::FreeSlip => TangentialCondition::Neumann,
+        };
+        let top = match p.top {
+            TopBoundary::AirShear { .. } => TangentialCondition::Neumann,
+            TopBoundary::Lid { .. } => TangentialCondition::Dirichlet,
+        };
+        let plane = g.ny() * g.nz();
+        Self {
+            poisson: PoissonSolver::new(g),
+            viscous_normal: ViscousOperator::normal(g, &model.viscosity),
+            viscous_tangential: ViscousOperator::tangential(
+                g,
+                &model.viscosity,
+                p.effective_share(),
+                bottom,
+                top,
+            ),
+            crank_nicolson: None,
+            rhs: VectorField::zeros(g),
+            convection: VectorField::zeros(g),
+            polymer: VectorField::zeros(g),
+            divergence: Field::zeros(g),
+            new_bottom: [vec![0.0; plane], vec![0.0; plane]],
+            new_lid: [vec![0.0; plane], vec![0.0; plane]],
+        }
+    }
+
+    /// Bytes of solver work space and scratch fields.
+    pub fn memory_bytes(&self) -> usize {
+        let f = |v: &VectorField| 8 * (v.x.data().len() + v.y.data().len() + v.z.data().len());
+        self.poisson.memory_bytes()
+            + f(&self.rhs)
+            + f(&self.convection)
+            + f(&self.polymer)
+            + 8 * self.divergence.data().len()
+    }
+
+    /// The Poisson solver (also usable on its own).
+    pub fn poisson_mut(&mut self) -> &mut PoissonSolver {
+        &mut self.poisson
+    }
+}
+
+/// Largest Courant number and where; error above `limit`.
+fn cfl_check(
+    g: &CartesianGrid,
+    v: &VectorField,
+    dt: f64,
+    limit: f64,
+    time: f64,
+) -> Result<f64, AslError> {
+    let nx = g.nx();
+    let (cx, ix) = {
+        let pl = g.ny() * g.nz();
+        let (n, c) =
+            v.x.data()
+                .par_iter()
+                .enumerate()
+                .map(|(n, u)| {
+                    let f = n / pl;
+                    let h = if f == 0 || f == nx {
+                        g.dx(f.min(nx - 1))
+                    } else {
+                        g.dx_centres(f)
+                    };
+                    (n, u.abs() * dt / h)
+                })
+                .reduce(|| (0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+        (c, v.x.unravel(n))
+    };
+    let (iy, uy) = v.y.argmax_abs();
+    let (iz, uz) = v.z.argmax_abs();
+    let candidates = [
+        (cx, ix, "velocity_x"),
+        (uy * dt / g.dy(), iy, "velocity_y"),
+        (uz * dt / g.dz(), iz, "velocity_z"),
+    ];
+    let mut worst = candidates[0];
+    for c in candidates {
+        if !c.0.is_finite() {
+            return Err(AslError::NonFinite {
+                time,
+                cell: c.1,
+                variable: c.2,
+            });
+        }
+        if c.0 > worst.0 {
+            worst = c;
+        }
+    }
+    if worst.0 > limit {
+        return Err(AslError::CflViolation {
+            time,
+            cell: worst.1,
+            variable: worst.2,
+            courant: worst.0,
+            limit,
+        });
+    }
+    Ok(worst.0)
+}
+
+/// `out = a + h * out + c * (source)`, the explicit half of Crank-Nicolson, for one component.
+fn combine(out: &mut [f64], a: &[f64], h: f64, extra: impl Fn(usize) -> f64 + Sync) {
+    out.par_iter_mut()
+        .zip(a.par_iter())
+        .enumerate()
+        .for_each(|(n, (o, a))| *o = a + h * *o + extra(n));
+}
+
+/// A model together with its stepper: the object a caller drives.
+#[derive(Debug)]
+pub struct Simulation {
+    model: AslModel,
+    stepper: ProjectionStepper,
+    last_courant: f64,
+}
+
+impl Simulation {
+    /// Builds the model at rest and plans its solvers.
+    pub fn new(params: AslParameters) -> Result<Self, AslError> {
+        let model = AslModel::new(params)?;
+        let stepper = ProjectionStepper::new(&model);
+        Ok(Self {
+            model,
+            stepper,
+            last_courant: 0.0,
+        })
+    }
+    /// The model state.
+    pub fn model(&self) -> &AslModel {
+        &self.model
+    }
+    /// Mutable model state (initial conditions, imposed velocities, body force).
+    pub fn model_mut(&mut self) -> &mut AslModel {
+        &mut self.model
+    }
+    /// Simulated time \[s\].
+    pub fn time(&self) -> f64 {
+        self.model.time
+    }
+    /// Courant number of the last step.
+    pub fn last_courant(&self) -> f64 {
+        self.last_courant
+    }
+    /// Bytes of all arrays (state, stress, solver work space).
+    pub fn memory_bytes(&self) -> usize {
+        let m = &self.model;
+        let v = |v: &VectorField| 8 * (v.x.data().len() + v.y.data().len() + v.z.data().len());
+        let s = |f: &Field<Center>| 8 * f.data().len();
+        v(&m.velocity)
+            + v(&m.velocity_old)
+            + v(&m.gauge)
+            + v(&m.convection_old)
+            + s(&m.phi)
+            + s(&m.phi_old)
+            + s(&m.lap_phi)
+            + s(&m.pressure)
+            + m.stress.as_ref().map_or(0, |t| t.memory_bytes())
+            + self.stepper.memory_bytes()
+    }
+
+    /// Runs steps of `dt` until `time >= t_end - dt/2`.
+    pub fn run_until(&mut self, t_end: f64, dt: f64) -> Result<(), AslError> {
+        while self.model.time < t_end - 0.5 * dt {
+            self.step(dt)?;
+        }
+        Ok(())
+    }
+
+    /// Advances the model by one step of `dt` \[s\] (see the module documentation).
+    pub fn step(&mut self, dt: f64) -> Result<(), AslError> {
+        if !(dt > 0.0 && dt.is_finite()) {
+            return Err(AslError::InvalidParameter {
+                name: "dt",
+                reason: format!("time step must be positive and finite, got {dt}"),
+            });
+        }
+        let m = &mut self.model;
+        let s = &mut self.stepper;
+        let (t0, t1) = (m.time, m.time + dt);
+        m.apply_imposed()?;
+        let g = &m.grid;
+        let p = &m.params;
+        let (nx, ny, nz) = (g.nx(), g.ny(), g.nz());
+        let plane = ny * nz;
+        let rho = p.density;
+        self.last_courant = cfl_check(g, &m.velocity, dt, p.numerics.cfl_limit, t0)?;
+
+        // Convective term N^n in the mucus (Section 3.3.2), extrapolated as in eq. 15.
+        let convect = p.mucus_convection && g.mucus_cells() > 0;
+        if convect {
+            let pcl = g.pcl_cells();
+            convective_term(g, &m.velocity, |i| i > pcl, |i| i >= pcl, &mut s.convection);
+        }
+        let (w_new, w_old) = if m.history { (1.5, -0.5) } else { (1.0, 0.0) };
+
+        // Viscoelastic stress: tau^{n+1/2} = (tau^n + tau^{n+1}) / 2.
+        let top_is_traction = matches!(p.top, TopBoundary::AirShear { .. });
+        if let Some(stress) = m.stress.as_mut() {
+            s.polymer.fill(0.0);
+            stress.add_divergence(g, 0.5, !top_is_traction, &mut s.polymer);
+            s.rhs.copy_from(&m.velocity);
+            if m.history {
+                s.rhs.axpy(-0.5, &m.velocity_old);
+                s.rhs.axpy(0.5, &m.velocity);
+            }
+            stress.advance(g, &s.rhs, dt, t1)?;
+            stress.add_divergence(g, 0.5, !top_is_traction, &mut s.polymer);
+        }
+
+        // Crank-Nicolson operators for this dt (cached).
+        let h = dt / (2.0 * rho);
+        if s.crank_nicolson.as_ref().is_none_or(|c| c.0 != dt) {
+            s.crank_nicolson = Some((
+                dt,
+                s.viscous_normal.crank_nicolson(h),
+                s.viscous_tangential.crank_nicolson(h),
+            ));
+        }
+
+        // Explicit part and sources: rhs = a + h L a + dt/rho (-rho N + div tau + f).
+        let polymer_on = m.stress.is_some();
+        let body = m.body_force_field.as_ref();
+        let fb = p.body_force;
+        let c = dt / rho;
+        {
+            let (conv, conv_old, pol) = (&s.convection, &m.convection_old, &s.polymer);
+            s.viscous_normal.apply(g, &m.gauge.x, &mut s.rhs.x);
+            combine(s.rhs.x.data_mut(), m.gauge.x.data(), h, |n| {
+                let f = n / plane;
+                if f == 0 || f == nx {
+                    return f64::NAN; // pinned rows, overwritten below
+                }
+                let mut e = c * fb[0];
+                if convect {
+                    e -= dt * (w_new * conv.x.data()[n] + w_old * conv_old.x.data()[n]);
+                }
+                if polymer_on {
+                    e += c * pol.x.data()[n];
+                }
+                if let Some(b) = body {
+                    e += c * b.x.data()[n];
+                }
+                e
+            });
+            s.rhs.x.plane_mut(0).fill(0.0);
+            s.rhs.x.plane_mut(nx).fill(0.0);
+            s.viscous_tangential.apply(g, &m.gauge.y, &mut s.rhs.y);
+            combine(s.rhs.y.data_mut(), m.gauge.y.data(), h, |n| {
+                let mut e = c * fb[1];
+                if convect {
+                    e -= dt * (w_new * conv.y.data()[n] + w_old * conv_old.y.data()[n]);
+                }
+                if polymer_on {
+                    e += c * pol.y.data()[n];
+                }
+                if let Some(b) = body {
+                    e += c * b.y.data()[n];
+                }
+                e
+            });
+            s.viscous_tangential.apply(g, &m.gauge.z, &mut s.rhs.z);
+            combine(s.rhs.z.data_mut(), m.gauge.z.data(), h, |n| {
+                let mut e = c * fb[2];
+                if convect {
+                    e -= dt * (w_new * conv.z.data()[n] + w_old * conv_old.z.data()[n]);
+                }
+                if polymer_on {
+                    e += c * pol.z.data()[n];
+                }
+                if let Some(b) = body {
+                    e += c * b.z.data()[n];
+                }
+                e
+            });
+        }
+
+        // Boundary values of the tangential gauge velocity (eq. 15) and surface traction.
+        let tangential_phi = |phi: &Field<Center>, i: usize, comp: usize, n: usize| -> f64 {
+            let (j, k) = (n / nz, n % nz);
+            if comp == 0 {
+                (phi.get(i, j, k) - phi.get(i, (j + ny - 1) % ny, k)) / g.dy()
+            } else {
+                (phi.get(i, j, k) - phi.get(i, j, (k + nz - 1) % nz)) / g.dz()
+            }
+        };
+        if p.bottom == BottomBoundary::NoSlip {
+            let bc = s.viscous_tangential.bottom_coefficient;
+            for comp in 0..2 {
+                let new = &mut s.new_bottom[comp];
+                for (n, v) in new.iter_mut().enumerate() {
+                    *v = -(2.0 * tangential_phi(&m.phi, 0, comp, n)
+                        - tangential_phi(&m.phi_old, 0, comp, n));
+                }
+                let rhs = if comp == 0 {
+                    s.rhs.y.plane_mut(0)
+                } else {
+                    s.rhs.z.plane_mut(0)
+                };
+                for ((r, a), b) in rhs.iter_mut().zip(new.iter()).zip(&m.bottom_gauge[comp]) {
+                    *r += h * bc * (a + b);
+                }
+            }
+        }
+        match p.top {
+            TopBoundary::AirShear { .. } => {
+                let (s0, s1) = (p.top.traction(t0), p.top.traction(t1));
+                let q = c / g.dx(nx - 1);
+                let add = [q * 0.5 * (s0[0] + s1[0]), q * 0.5 * (s0[1] + s1[1])];
+                s.rhs
+                    .y
+                    .plane_mut(nx - 1)
+                    .iter_mut()
+                    .for_each(|r| *r += add[0]);
+                s.rhs
+                    .z
+                    .plane_mut(nx - 1)
+                    .iter_mut()
+                    .for_each(|r| *r += add[1]);
+            }
+            TopBoundary::Lid { velocity } => {
+                let tc = s.viscous_tangential.top_coefficient;
+                for comp in 0..2 {
+                    let new = &mut s.new_lid[comp];
+                    for (n, v) in new.iter_mut().enumerate() {
+                        *v = velocity[comp]
+                            - (2.0 * tangential_phi(&m.phi, nx - 1, comp, n)
+                                - tangential_phi(&m.phi_old, nx - 1, comp, n));
+                    }
+                    let rhs = if comp == 0 {
+                        s.rhs.y.plane_mut(nx - 1)
+                    } else {
+                        s.rhs.z.plane_mut(nx - 1)
+                    };
+                    for ((r, a), b) in rhs.iter_mut().zip(new.iter()).zip(&m.lid_gauge[comp]) {
+                        *r += h * tc * (a + b);
+                    }
+                }
+            }
+        }
+
+        // Implicit solves for a^{n+1}.
+        let (_, cn_x, cn_t) = s.crank_nicolson.as_ref().expect("set above");
+        let spectral = s.poisson.spectral_mut();
+        spectral.solve(cn_x, &s.rhs.x, &mut m.gauge.x);
+        spectral.solve(cn_t, &s.rhs.y, &mut m.gauge.y);
+        spectral.solve(cn_t, &s.rhs.z, &mut m.gauge.z);
+
+        // Projection: lap phi^{n+1} = -div a^{n+1}; v^{n+1} = a^{n+1} + grad phi^{n+1}.
+        divergence(g, &m.gauge, &mut s.divergence);
+        s.divergence
+            .data_mut()
+            .par_iter_mut()
+            .for_each(|d| *d = -*d);
+        s.poisson.solve(&s.divergence, &mut m.phi_old);
+        gradient(g, &m.phi_old, &mut m.velocity_old);
+        m.velocity_old.axpy(1.0, &m.gauge);
+
+        // Pressure at t^{n+1/2}.
+        {
+            let (phi_new, phi, lap_old, lap_new) = (&m.phi_old, &m.phi, &m.lap_phi, &s.divergence);
+            let mu = &m.viscosity;
+            m.pressure
+                .data_mut()
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(n, pr)| {
+                    let i = n / plane;
+                    *pr = -rho * (phi_new.data()[n] - phi.data()[n]) / dt
+                        + mu[i] * 0.5 * (lap_old.data()[n] + lap_new.data()[n]);
+                });
+        }
+
+        // Rotate levels.
+        std::mem::swap(&mut m.velocity, &mut m.velocity_old);
+        std::mem::swap(&mut m.phi, &mut m.phi_old);
+        std::mem::swap(&mut m.lap_phi, &mut s.divergence);
+        if convect {
+            std::mem::swap(&mut m.convection_old, &mut s.convection);
+        }
+        std::mem::swap(&mut m.bottom_gauge, &mut s.new_bottom);
+        std::mem::swap(&mut m.lid_gauge, &mut s.new_lid);
+        m.history = true;
+        m.time = t1;
+        m.iteration += 1;
+
+        m.velocity
+            .check_finite(t1, ["velocity_x", "velocity_y", "velocity_z"])?;
+        m.phi.check_finite(t1, "gauge_potential")?;
+        m.pressure.check_finite(t1, "pressure")?;
+        Ok(())
+    }
+}

@@ -1,0 +1,675 @@
+//! Upper-convected Maxwell stress of the mucus (Sections 3.1.6, 3.3.2 and 4.2).
+//!
+//! $$ \tau_t + (\vec v\cdot\nabla)\tau - (\nabla\vec v)^T\tau - \tau\nabla\vec v
+//!    = \frac{1}{\lambda}\left(2\mu_p \mathbf D - \tau\right) $$
+//!
+//! The paper prints the right-hand side as $2\mu_p\mathbf D - \tau/\lambda$ with
+//! $\mu_p = 10^{-3}$ Pa s; for that to be dimensionally consistent the factor of $\mathbf D$ must be
+//! the elastic modulus $G = \mu_p/\lambda$, i.e. the standard UCM model with polymer viscosity
+//! $\mu_p$, which is what is solved here (steady shear stress $\mu_p\dot\gamma$).
+//!
+//! Time integration (one call of [`ViscoelasticStress::advance`]): Strang splitting
+//! `S(dt/2) A(dt) S(dt/2)`.
+//! * `A`: advection $\tau_t + (\vec v\cdot\nabla)\tau = 0$ by LeVeque's wave-propagation method
+//!   for the advective form (LeVeque 2002, Section 9.5), one dimension at a time with face
+//!   velocities of the staggered grid as wave speeds, high-resolution corrections with a
+//!   [`Limiter`]; the sweep order alternates between calls.
+//! * `S`: the source $\tau' = L\tau + \tau L^T + (2\mu_p\mathbf D - \tau)/\lambda$ with the velocity
+//!   gradient $L$ frozen: the relaxation towards $2\mu_p\mathbf D$ integrated exactly (stable for any
+//!   $\Delta t/\lambda$) around an explicit midpoint step of the upper-convected terms (stable while
+//!   $|L|\Delta t < 1$, which the CFL limit implies), itself Strang-split.
+
+use crate::error::AslError;
+use crate::field::{Field, SymmetricTensorField, VectorField};
+use crate::grid::{CartesianGrid, Center};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::sync::Mutex;
+
+/// Parameters of the upper-convected Maxwell mucus (serde, unknown keys rejected).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaxwellParameters {
+    /// Relaxation time $\lambda$ \[s\] (default: `3.0` s, 2% mucins, Section 3.1.6).
+    pub relaxation_time: f64,
+    /// Polymer viscosity $\mu_p$ \[Pa s\] (default: `1e-3` Pa s, Section 3.1.6).
+    pub polymer_viscosity: f64,
+}
+
+impl Default for MaxwellParameters {
+    fn default() -> Self {
+        Self {
+            relaxation_time: 3.0,
+            polymer_viscosity: 1e-3,
+        }
+    }
+}
+
+impl MaxwellParameters {
+    /// Elastic modulus $G = \mu_p/\lambda$ \[Pa\].
+    pub fn modulus(&self) -> f64 {
+        self.polymer_viscosity / self.relaxation_time
+    }
+}
+
+/// Flux limiter of the high-resolution correction (LeVeque 2002, Section 6.12).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Limiter {
+    /// No correction: first-order upwind.
+    Upwind,
+    /// minmod.
+    Minmod,
+    /// Roe's superbee.
+    Superbee,
+    /// van Leer.
+    VanLeer,
+    /// Monotonised central (default).
+    #[default]
+    MonotonizedCentral,
+}
+
+impl Limiter {
+    /// Limiter function $\phi(\theta)$.
+    #[inline]
+    pub fn phi(self, t: f64) -> f64 {
+        match self {
+            Limiter::Upwind => 0.0,
+            Limiter::Minmod => t.clamp(0.0, 1.0),
+            Limiter::Superbee => 0.0f64.max((2.0 * t).min(1.0)).max(t.min(2.0)),
+            Limiter::VanLeer => (t + t.abs()) / (1.0 + t.abs()),
+            Limiter::MonotonizedCentral => 0.0f64.max(((1.0 + t) / 2.0).min(2.0).min(2.0 * t)),
+        }
+    }
+}
+
+/// Closure of the stress at the PCL/mucus interface (Section 4.2): the extra stress carries the
+/// share `share` of the tangential traction, $\tau\cdot\mathbf t = \theta\,\sigma_1\cdot\mathbf t$, and no
+/// normal stress, $\tau_{xx} = 0$.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InterfaceClosure {
+    /// Polymer share $\theta$ of the tangential traction (paper: 1/2).
+    pub share: f64,
+    /// $h_1/(2\mu_1)$ of the last PCL cell \[m/(Pa s)\].
+    pub resistance_pcl: f64,
+    /// $(1-\theta)h_2/(2\mu_s)$ of the first mucus cell \[m/(Pa s)\].
+    pub resistance_mucus: f64,
+}
+
+/// One wave-propagation update of a line of cells (advective form):
+/// `q` holds the rows `m-2 ..= m+2`, `s_l`/`s_r` the speeds at the faces `m-1/2`, `m+1/2`.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn wave_kernel(
+    q: [&[f64]; 5],
+    s_l: &[f64],
+    s_r: &[f64],
+    nu_cell: f64,
+    nu_l: f64,
+    nu_r: f64,
+    limiter: Limiter,
+    out: &mut [f64],
+) {
+    let corr = |s: f64, w: f64, w_up: f64, nu: f64| -> f64 {
+        if w == 0.0 {
+            0.0
+        } else {
+            let a = s.abs();
+            0.5 * a * (1.0 - nu * a) * limiter.phi(w_up / w) * w
+        }
+    };
+    for e in 0..out.len() {
+        let (qmm, qm, q0, qp, qpp) = (q[0][e], q[1][e], q[2][e], q[3][e], q[4][e]);
+        let (wl, wr) = (q0 - qm, qp - q0);
+        let (sl, sr) = (s_l[e], s_r[e]);
+        let fluct = sl.max(0.0) * wl + sr.min(0.0) * wr;
+        let fl = corr(sl, wl, if sl >= 0.0 { qm - qmm } else { wr }, nu_l);
+        let fr = corr(sr, wr, if sr >= 0.0 { wl } else { qpp - qp }, nu_r);
+        out[e] = q0 - nu_cell * fluct - nu_cell * (fr - fl);
+    }
+}
+
+/// The viscoelastic extra stress on the mucus cells and its integrator.
+#[derive(Debug)]
+pub struct ViscoelasticStress {
+    params: MaxwellParameters,
+    limiter: Limiter,
+    offset: usize,
+    stress: SymmetricTensorField,
+    scratch: Field<Center>,
+    ghost: Vec<f64>,
+    pads: Vec<Mutex<(Vec<f64>, Vec<f64>)>>,
+    interface: Option<InterfaceClosure>,
+    reverse_sweeps: bool,
+}
+
+/// Velocity gradient $L_{ab} = \partial_b v_a$ \[1/s\] at the centre of cell `[i, j, k]`.
+pub fn velocity_gradient(
+    grid: &CartesianGrid,
+    v: &VectorField,
+    i: usize,
+    j: usize,
+    k: usize,
+) -> [[f64; 3]; 3] {
+    let (nx, ny, nz) = (grid.nx(), grid.ny(), grid.nz());
+    let (jm, jp) = ((j + ny - 1) % ny, (j + 1) % ny);
+    let (km, kp) = ((k + nz - 1) % nz, (k + 1) % nz);
+    let cx = |i: usize, j: usize, k: usize| 0.5 * (v.x.get(i, j, k) + v.x.get(i + 1, j, k));
+    let cy = |i: usize, j: usize, k: usize| 0.5 * (v.y.get(i, j, k) + v.y.get(i, (j + 1) % ny, k));
+    let cz = |i: usize, j: usize, k: usize| 0.5 * (v.z.get(i, j, k) + v.z.get(i, j, (k + 1) % nz));
+    let (im, ip) = (i.saturating_sub(1), (i + 1).min(nx - 1));
+    let hx = grid.x_centre(ip) - grid.x_centre(im);
+    let ddx = |f: &dyn Fn(usize, usize, usize) -> f64| {
+        if hx > 0.0 {
+            (f(ip, j, k) - f(im, j, k)) / hx
+        } else {
+            0.0
+        }
+    };
+    let (dy2, dz2) = (2.0 * grid.dy(), 2.0 * grid.dz());
+    [
+        [
+            (v.x.get(i + 1, j, k) - v.x.get(i, j, k)) / grid.dx(i),
+            (cx(i, jp, k) - cx(i, jm, k)) / dy2,
+            (cx(i, j, kp) - cx(i, j, km)) / dz2,
+        ],
+        [
+            ddx(&cy),
+            (v.y.get(i, jp, k) - v.y.get(i, j, k)) / grid.dy(),
+            (cy(i, j, kp) - cy(i, j, km)) / dz2,
+        ],
+        [
+            ddx(&cz),
+            (cz(i, jp, k) - cz(i, jm, k)) / dy2,
+            (v.z.get(i, j, kp) - v.z.get(i, j, k)) / grid.dz(),
+        ],
+    ]
+}
+
+/// Symmetric 3x3 from the six stored components.
+#[inline]
+fn unpack(t: [f64; 6]) -> [[f64; 3]; 3] {
+    [[t[0], t[1], t[2]], [t[1], t[3], t[4]], [t[2], t[4], t[5]]]
+}
+#[inline]
+fn pack(m: [[f64; 3]; 3]) -> [f64; 6] {
+    [m[0][0], m[0][1], m[0][2], m[1][1], m[1][2], m[2][2]]
+}
+/// $L\tau + \tau L^T$ (upper-convected terms).
+#[inline]
+fn upper_convected(l: &[[f64; 3]; 3], t: [f64; 6]) -> [f64; 6] {
+    let t = unpack(t);
+    let mut lt = [[0.0; 3]; 3];
+    for a in 0..3 {
+        for b in 0..3 {
+            lt[a][b] = (0..3).map(|c| l[a][c] * t[c][b]).sum();
+        }
+    }
+    let mut r = [[0.0; 3]; 3];
+    for a in 0..3 {
+        for b in 0..3 {
+            r[a][b] = lt[a][b] + lt[b][a];
+        }
+    }
+    pack(r)
+}
+
+/// One source step of length `h` for one cell (see the module documentation).
+#[inline]
+fn source_step(tau: [f64; 6], l: &[[f64; 3]; 3], mu_p: f64, lambda: f64, h: f64) -> [f64; 6] {
+    let d = pack(std::array::from_fn(|a| {
+        std::array::from_fn(|b| 0.5 * (l[a][b] + l[b][a]))
+    }));
+    let target: [f64; 6] = std::array::from_fn(|c| 2.0 * mu_p * d[c]);
+    let e = (-0.5 * h / lambda).exp();
+    let relax =
+        |t: [f64; 6]| -> [f64; 6] { std::array::from_fn(|c| target[c] + (t[c] - target[c]) * e) };
+    let t = relax(tau);
+    let k1 = upper_convected(l, t);
+    let mid: [f64; 6] = std::array::from_fn(|c| t[c] + 0.5 * h * k1[c]);
+    let k2 = upper_convected(l, mid);
+    relax(std::array::from_fn(|c| t[c] + h * k2[c]))
+}
+
+impl ViscoelasticStress {
+    /// Zero stress on the mucus cells of `grid`. `interface` closes the stress at the PCL side
+    /// (ignored when the grid has no PCL).
+    pub fn new(
+        grid: &CartesianGrid,
+        params: MaxwellParameters,
+        limiter: Limiter,
+        interface: Option<InterfaceClosure>,
+    ) -> Result<Self, AslError> {
+        if !(params.relaxation_time > 0.0 && params.relaxation_time.is_finite()) {
+            return Err(AslError::InvalidParameter {
+                name: "relaxation_time",
+                reason: "must be positive and finite".into(),
+            });
+        }
+        if !(params.polymer_viscosity > 0.0 && params.polymer_viscosity.is_finite()) {
+            return Err(AslError::InvalidParameter {
+                name: "polymer_viscosity",
+                reason: "must be positive and finite".into(),
+            });
+        }
+        let shape = grid.mucus_extent();
+        let threads = rayon::current_num_threads().max(1);
+        Ok(Self {
+            params,
+            limiter,
+            offset: grid.pcl_cells(),
+            stress: SymmetricTensorField::with_shape(shape),
+            scratch: Field::with_shape(shape),
+            ghost: vec![0.0; grid.ny() * grid.nz()],
+            pads: (0..threads)
+                .map(|_| Mutex::new((vec![0.0; grid.nz() + 4], vec![0.0; grid.nz() + 1])))
+                .collect(),
+            interface: if grid.pcl_cells() > 0 {
+                interface
+            } else {
+                None
+            },
+            reverse_sweeps: false,
+        })
+    }
+
+    /// Model parameters.
+    pub fn parameters(&self) -> &MaxwellParameters {
+        &self.params
+    }
+    /// The stress \[Pa\] on the mucus cells; mucus cell `i` is grid cell `pcl_cells + i`.
+    pub fn stress(&self) -> &SymmetricTensorField {
+        &self.stress
+    }
+    /// Mutable access (initial conditions).
+    pub fn stress_mut(&mut self) -> &mut SymmetricTensorField {
+        &mut self.stress
+    }
+    /// Index along x of the first mucus cell on the full grid.
+    pub fn offset(&self) -> usize {
+        self.offset
+    }
+    /// Stress tensor `[xx, xy, xz, yy, yz, zz]` \[Pa\] at grid cell `[i, j, k]` (zero in the PCL).
+    pub fn at(&self, i: usize, j: usize, k: usize) -> [f64; 6] {
+        if i < self.offset {
+            return [0.0; 6];
+        }
+        std::array::from_fn(|c| self.stress.components[c].get(i - self.offset, j, k))
+    }
+    /// Bytes held by the stress and its scratch.
+    pub fn memory_bytes(&self) -> usize {
+        let n = self.scratch.data().len();
+        7 * n * 8 + self.ghost.len() * 8
+    }
+
+    /// Advances the stress by `dt` \[s\] in the velocity field `v` (the time-centred velocity of
+    /// the step); `time` \[s\] is the time at the end of the step, used in error reports.
+    pub fn advance(
+        &mut self,
+        grid: &CartesianGrid,
+        v: &VectorField,
+        dt: f64,
+        time: f64,
+    ) -> Result<(), AslError> {
+        self.source(grid, v, 0.5 * dt);
+        let order: [usize; 3] = if self.reverse_sweeps {
+            [2, 1, 0]
+        } else {
+            [0, 1, 2]
+        };
+        for dir in order {
+            for c in 0..6 {
+                match dir {
+                    0 => self.sweep_x(grid, v, c, dt),
+                    1 => self.sweep_y(grid, v, c, dt),
+                    _ => self.sweep_z(grid, v, c, dt),
+                }
+                std::mem::swap(&mut self.stress.components[c], &mut self.scratch);
+            }
+        }
+        self.reverse_sweeps = !self.reverse_sweeps;
+        self.source(grid, v, 0.5 * dt);
+        self.check(time)
+    }
+
+    fn source(&mut self, grid: &CartesianGrid, v: &VectorField, h: f64) {
+        let (ny, nz) = (grid.ny(), grid.nz());
+        let pl = ny * nz;
+        let (mu_p, lambda) = (self.params.polymer_viscosity, self.params.relaxation_time);
+        let off = self.offset;
+        let [c0, c1, c2, c3, c4, c5] = &mut self.stress.components;
+        c0.data_mut()
+            .par_chunks_mut(pl)
+            .zip(c1.data_mut().par_chunks_mut(pl))
+            .zip(c2.data_mut().par_chunks_mut(pl))
+            .zip(c3.data_mut().par_chunks_mut(pl))
+            .zip(c4.data_mut().par_chunks_mut(pl))
+            .zip(c5.data_mut().par_chunks_mut(pl))
+            .enumerate()
+            .for_each(|(il, (((((a, b), c), d), e), f))| {
+                let i = il + off;
+                for j in 0..ny {
+                    for k in 0..nz {
+                        let n = j * nz + k;
+                        let l = velocity_gradient(grid, v, i, j, k);
+                        let t =
+                            source_step([a[n], b[n], c[n], d[n], e[n], f[n]], &l, mu_p, lambda, h);
+                        a[n] = t[0];
+                        b[n] = t[1];
+                        c[n] = t[2];
+                        d[n] = t[3];
+                        e[n] = t[4];
+                        f[n] = t[5];
+                    }
+                }
+            });
+    }
+
+    /// Ghost plane below the first mucus cell for component `c`.
+    fn fill_ghost(&mut self, grid: &CartesianGrid, v: &VectorField, c: usize) {
+        let q0 = self.stress.components[c].plane(0);
+        let (ny, nz) = (grid.ny(), grid.nz());
+        match (self.interface, c) {
+            (Some(_), 0) => self.ghost.fill(0.0),
+            (Some(ic), 1 | 2) => {
+                let (p, m) = (self.offset - 1, self.offset);
+                for j in 0..ny {
+                    for k in 0..nz {
+                        let (up, um) = if c == 1 {
+                            (
+                                0.5 * (v.y.get(p, j, k) + v.y.get(p, (j + 1) % ny, k)),
+                                0.5 * (v.y.get(m, j, k) + v.y.get(m, (j + 1) % ny, k)),
+                            )
+                        } else {
+                            (
+                                0.5 * (v.z.get(p, j, k) + v.z.get(p, j, (k + 1) % nz)),
+                                0.5 * (v.z.get(m, j, k) + v.z.get(m, j, (k + 1) % nz)),
+                            )
+                        };
+                        let traction = (um - up) / (ic.resistance_pcl + ic.resistance_mucus);
+                        self.ghost[j * nz + k] = ic.share * traction;
+                    }
+                }
+            }
+            _ => self.ghost.copy_from_slice(q0),
+        }
+    }
+
+    fn sweep_x(&mut self, grid: &CartesianGrid, v: &VectorField, c: usize, dt: f64) {
+        self.fill_ghost(grid, v, c);
+        let q = &self.stress.components[c];
+        let ghost = &self.ghost;
+        let nm = q.shape()[0];
+        let off = self.offset;
+        let nx = grid.nx();
+        let limiter = self.limiter;
+        let row = |r: isize| -> &[f64] {
+            if r < 0 {
+                ghost
+            } else {
+                q.plane((r as usize).min(nm - 1))
+            }
+        };
+        let dxc = |f: usize| {
+            if f == 0 || f >= nx {
+                grid.dx(f.min(nx - 1))
+            } else {
+                grid.dx_centres(f)
+            }
+        };
+        self.scratch
+            .data_mut()
+            .par_chunks_mut(grid.ny() * grid.nz())
+            .enumerate()
+            .for_each(|(il, out)| {
+                let m = il as isize;
+                let i = il + off;
+                wave_kernel(
+                    [row(m - 2), row(m - 1), row(m), row(m + 1), row(m + 2)],
+                    v.x.plane(i),
+                    v.x.plane(i + 1),
+                    dt / grid.dx(i),
+                    dt / dxc(i),
+                    dt / dxc(i + 1),
+                    limiter,
+                    out,
+                );
+            });
+    }
+
+    fn sweep_y(&mut self, grid: &CartesianGrid, v: &VectorField, c: usize, dt: f64) {
+        let q = &self.stress.components[c];
+        let (ny, nz) = (grid.ny(), grid.nz());
+        let off = self.offset;
+        let nu = dt / grid.dy();
+        let limiter = self.limiter;
+        self.scratch
+            .data_mut()
+            .par_chunks_mut(ny * nz)
+            .enumerate()
+            .for_each(|(il, out)| {
+                let p = q.plane(il);
+                let s = v.y.plane(il + off);
+                let r = |j: usize| &p[j * nz..(j + 1) * nz];
+                for j in 0..ny {
+                    let jj = |d: usize| (j + ny * 2 + d - 2) % ny;
+                    wave_kernel(
+                        [r(jj(0)), r(jj(1)), r(j), r(jj(3)), r(jj(4))],
+                        &s[j * nz..(j + 1) * nz],
+                        &s[jj(3) * nz..(jj(3) + 1) * nz],
+                        nu,
+                        nu,
+                        nu,
+                        limiter,
+                        &mut out[j * nz..(j + 1) * nz],
+                    );
+                }
+            });
+    }
+
+    fn sweep_z(&mut self, grid: &CartesianGrid, v: &VectorField, c: usize, dt: f64) {
+        let q = &self.stress.components[c];
+        let (ny, nz) = (grid.ny(), grid.nz());
+        let off = self.offset;
+        let nu = dt / grid.dz();
+        let limiter = self.limiter;
+        let pads = &self.pads;
+        self.scratch
+            .data_mut()
+            .par_chunks_mut(ny * nz)
+            .enumerate()
+            .for_each(|(il, out)| {
+                let t = rayon::current_thread_index().unwrap_or(0) % pads.len();
+                let mut guard = pads[t].lock().unwrap_or_else(|e| e.into_inner());
+                let (qp, sp) = &mut *guard;
+                let p = q.plane(il);
+                let s = v.z.plane(il + off);
+                for j in 0..ny {
+                    let row = &p[j * nz..(j + 1) * nz];
+                    for (n, x) in qp.iter_mut().enumerate() {
+                        *x = row[(n + 2 * nz - 2) % nz];
+                    }
+                    for (n, x) in sp.iter_mut().enumerate() {
+                        *x = s[j * nz + n % nz];
+                    }
+                    wave_kernel(
+                        [
+                            &qp[0..nz],
+                            &qp[1..nz + 1],
+                            &qp[2..nz + 2],
+                            &qp[3..nz + 3],
+                            &qp[4..nz + 4],
+                        ],
+                        &sp[0..nz],
+                        &sp[1..nz + 1],
+                        nu,
+                        nu,
+                        nu,
+                        limiter,
+                        &mut out[j * nz..(j + 1) * nz],
+                    );
+                }
+            });
+    }
+
+    /// Non-finite values and positive-definiteness of the conformation $c = I + \tau/G$.
+    fn check(&self, time: f64) -> Result<(), AslError> {
+        for (c, name) in self.stress.components.iter().zip([
+            "stress_xx",
+            "stress_xy",
+            "stress_xz",
+            "stress_yy",
+            "stress_yz",
+            "stress_zz",
+        ]) {
+            if let Some(mut cell) = c.first_non_finite() {
+                cell[0] += self.offset;
+                return Err(AslError::NonFinite {
+                    time,
+                    cell,
+                    variable: name,
+                });
+            }
+        }
+        let g = self.params.modulus();
+        let comps = &self.stress.components;
+        let n_total = comps[0].data().len();
+        let failure = (0..n_total).into_par_iter().find_map_first(|n| {
+            let t: [f64; 6] = std::array::from_fn(|c| comps[c].data()[n] / g);
+            let c = unpack(t);
+            let (a, b, cc) = (1.0 + c[0][0], 1.0 + c[1][1], 1.0 + c[2][2]);
+            let (d, e, f) = (c[0][1], c[0][2], c[1][2]);
+            let m1 = a;
+            let m2 = a * b - d * d;
+            let m3 = a * (b * cc - f * f) - d * (d * cc - f * e) + e * (d * f - b * e);
+            if m1 <= 0.0 {
+                Some((n, 1, m1))
+            } else if m2 <= 0.0 {
+                Some((n, 2, m2))
+            } else if m3 <= 0.0 {
+                Some((n, 3, m3))
+            } else {
+                None
+            }
+        });
+        match failure {
+            Some((n, minor, value)) => {
+                let mut cell = comps[0].unravel(n);
+                cell[0] += self.offset;
+                Err(AslError::LossOfPositiveDefiniteness {
+                    time,
+                    cell,
+                    minor,
+                    value,
+                })
+            }
+            None => Ok(()),
+        }
+    }
+
+    /// Adds `factor` times the face divergence of the stress, $\nabla_h\cdot\tau$ \[Pa/m\], to `out`.
+    ///
+    /// The tangential components on the interface face and on the top face are left out
+    /// (`top_included = false` for a traction-driven top): there the total traction is carried by
+    /// the implicit viscous flux (see [`crate::stokes`]).
+    pub fn add_divergence(
+        &self,
+        grid: &CartesianGrid,
+        factor: f64,
+        top_included: bool,
+        out: &mut VectorField,
+    ) {
+        let (nx, ny, nz) = (grid.nx(), grid.ny(), grid.nz());
+        let off = self.offset;
+        let (dy, dz) = (grid.dy(), grid.dz());
+        let t = |c: usize, i: usize, j: usize, k: usize| -> f64 {
+            if i < off || i >= nx {
+                0.0
+            } else {
+                self.stress.components[c].get(i - off, j, k)
+            }
+        };
+        let wp = |j: usize, n: usize| (j + n - 1) % n;
+        // Tangential component `c` (1: xy, 2: xz) at x-face f and tangential face index `jj`.
+        let x_edge = |c: usize, f: usize, j: usize, k: usize| -> f64 {
+            let (ja, ka) = if c == 1 {
+                (wp(j, ny), k)
+            } else {
+                (j, wp(k, nz))
+            };
+            if f == off && off > 0 {
+                return 0.0;
+            }
+            if f == nx {
+                return if top_included {
+                    0.5 * (t(c, nx - 1, j, k) + t(c, nx - 1, ja, ka))
+                } else {
+                    0.0
+                };
+            }
+            if f == 0 {
+                return 0.5 * (t(c, 0, j, k) + t(c, 0, ja, ka));
+            }
+            0.25 * (t(c, f - 1, j, k) + t(c, f - 1, ja, ka) + t(c, f, j, k) + t(c, f, ja, ka))
+        };
+        // yz component at the (y-face j, z-face k) edge of depth i.
+        let yz_edge = |i: usize, j: usize, k: usize| -> f64 {
+            let (jm, km) = (wp(j, ny), wp(k, nz));
+            0.25 * (t(4, i, j, k) + t(4, i, jm, k) + t(4, i, j, km) + t(4, i, jm, km))
+        };
+        out.x
+            .data_mut()
+            .par_chunks_mut(ny * nz)
+            .enumerate()
+            .for_each(|(f, o)| {
+                if f == 0 || f >= nx || f < off {
+                    return;
+                }
+                let h = grid.dx_centres(f);
+                // xy and xz at the (x-face f, y-face j) / (x-face f, z-face k) edges.
+                let e = |c: usize, j: usize, k: usize| -> f64 {
+                    let (ja, ka) = if c == 1 {
+                        (wp(j, ny), k)
+                    } else {
+                        (j, wp(k, nz))
+                    };
+                    0.25 * (t(c, f - 1, j, k)
+                        + t(c, f - 1, ja, ka)
+                        + t(c, f, j, k)
+                        + t(c, f, ja, ka))
+                };
+                for j in 0..ny {
+                    for k in 0..nz {
+                        let div = (t(0, f, j, k) - t(0, f - 1, j, k)) / h
+                            + (e(1, (j + 1) % ny, k) - e(1, j, k)) / dy
+                            + (e(2, j, (k + 1) % nz) - e(2, j, k)) / dz;
+                        o[j * nz + k] += factor * div;
+                    }
+                }
+            });
+        out.y
+            .data_mut()
+            .par_chunks_mut(ny * nz)
+            .zip(out.z.data_mut().par_chunks_mut(ny * nz))
+            .enumerate()
+            .for_each(|(i, (oy, oz))| {
+                if i < off {
+                    return;
+                }
+                let h = grid.dx(i);
+                for j in 0..ny {
+                    for k in 0..nz {
+                        let n = j * nz + k;
+                        let dyv = (x_edge(1, i + 1, j, k) - x_edge(1, i, j, k)) / h
+                            + (t(3, i, j, k) - t(3, i, wp(j, ny), k)) / dy
+                            + (yz_edge(i, j, (k + 1) % nz) - yz_edge(i, j, k)) / dz;
+                        let dzv = (x_edge(2, i + 1, j, k) - x_edge(2, i, j, k)) / h
+                            + (yz_edge(i, (j + 1) % ny, k) - yz_edge(i, j, k)) / dy
+                            + (t(5, i, j, k) - t(5, i, j, wp(k, nz))) / dz;
+                        oy[n] += factor * dyv;
+                        oz[n] += factor * dzv;
+                    }
+                }
+            });
+    }
+}
