@@ -1,1 +1,31 @@
-//! metachron (work in progress).
+//! `metachron`: the co-simulation master of metachron.
+//!
+//! It loads FMI 2.0 co-simulation FMUs ([`loader`], through `fmi-rs`), reads a scenario
+//! ([`scenario`], TOML; keys in `docs/scenario.md`), couples the slaves ([`coupling`]: Jacobi,
+//! Gauss-Seidel in a chosen order, Aitken-relaxed strong coupling with rollback through the
+//! FMU state) and writes `results.csv`, `summary.json` ([`output`]) and an SSP archive of the
+//! system ([`ssp`]). [`simulation`] ties these together for the `metachron run` command.
+//!
+//! Module order is dependency order: the slave abstraction, the FMU loader that implements
+//! it, the scenario that names slaves and variables, the coupled system with its algorithms,
+//! the outputs, the run.
+#![forbid(unsafe_code)]
+
+pub mod slave;
+
+pub mod loader;
+
+mod names;
+pub mod scenario;
+
+pub mod coupling;
+
+pub mod output;
+pub mod ssp;
+
+pub mod simulation;
+
+pub use coupling::{Aitken, CoupledSystem, CouplingAlgorithm, CouplingError, GaussSeidel, Jacobi};
+pub use scenario::{Scenario, ScenarioError};
+pub use simulation::{RunError, Simulation, run_to_dir};
+pub use slave::{Slave, SlaveDescription, SlaveError};

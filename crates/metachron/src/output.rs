@@ -1,0 +1,139 @@
+//! What a run writes: `results.csv` (rows flushed as the run goes) and `summary.json`.
+
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use serde::Serialize;
+
+/// Writes `time` and the recorded columns, one row per recorded communication point.
+///
+/// Rows are buffered and flushed at every [`flush`](CsvRecorder::flush) (the run loop flushes
+/// with each progress report, about once a second) and when the run ends or fails, so a run
+/// that stops keeps the rows written before.
+#[derive(Debug)]
+pub struct CsvRecorder {
+    path: PathBuf,
+    out: BufWriter<File>,
+    rows: u64,
+}
+
+impl CsvRecorder {
+    /// Creates `path` and writes the header `time,<columns>`.
+    pub fn create(path: &Path, columns: &[String]) -> io::Result<Self> {
+        let mut out = BufWriter::with_capacity(1 << 16, File::create(path)?);
+        out.write_all(b"time")?;
+        for c in columns {
+            out.write_all(b",")?;
+            out.write_all(quote(c).as_bytes())?;
+        }
+        out.write_all(b"\n")?;
+        out.flush()?;
+        Ok(CsvRecorder {
+            path: path.to_owned(),
+            out,
+            rows: 0,
+        })
+    }
+
+    /// The file written.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Rows written so far.
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// Appends a row. Values use Rust's shortest round-trip formatting, so reading them back
+    /// gives the same `f64`.
+    #[inline]
+    pub fn row(&mut self, time: f64, values: &[f64]) -> io::Result<()> {
+        write!(self.out, "{time:?}")?;
+        for v in values {
+            write!(self.out, ",{v:?}")?;
+        }
+        self.out.write_all(b"\n")?;
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Flushes the rows written so far to the file.
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.out.flush()
+    }
+}
+
+/// A CSV field, quoted when it holds a comma or a quote (structured names like `r[1,2]`).
+fn quote(field: &str) -> String {
+    if field.contains([',', '"', '\n']) {
+        format!("\"{}\"", field.replace('"', "\"\""))
+    } else {
+        field.to_owned()
+    }
+}
+
+/// Wall time of one instance.
+#[derive(Debug, Clone, Serialize)]
+pub struct InstanceTime {
+    /// Instance name.
+    pub instance: String,
+    /// Seconds spent inside its calls during the step loop.
+    pub seconds: f64,
+}
+
+/// `summary.json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Coupling algorithm.
+    pub algorithm: String,
+    /// Whether the run reached the stop time.
+    pub completed: bool,
+    /// Why it stopped early, if it did.
+    pub error: Option<String>,
+    /// Start time [s].
+    pub start_time: f64,
+    /// Stop time [s].
+    pub stop_time: f64,
+    /// Time reached [s].
+    pub end_time: f64,
+    /// Communication step [s].
+    pub step: f64,
+    /// Accepted steps (pieces of halved steps included).
+    pub steps: u64,
+    /// Rejected (discarded and retried) steps.
+    pub rejected_steps: u64,
+    /// Passes over the slaves (iterations of strong coupling included).
+    pub iterations: u64,
+    /// Rows in `results.csv` (header excluded).
+    pub rows: u64,
+    /// Seconds for extraction, loading and instantiation.
+    pub setup_seconds: f64,
+    /// Seconds of the step loop.
+    pub loop_seconds: f64,
+    /// Seconds of the step loop spent in the master (outside FMU calls), writing rows included.
+    pub master_seconds: f64,
+    /// Master seconds per accepted step.
+    pub master_seconds_per_step: f64,
+    /// Seconds of the step loop inside each instance's calls.
+    pub instances: Vec<InstanceTime>,
+    /// Warnings (model description validation, algebraic loops).
+    pub warnings: Vec<String>,
+}
+
+impl Summary {
+    /// Writes the summary as pretty JSON.
+    pub fn write(&self, path: &Path) -> io::Result<()> {
+        let text = serde_json::to_string_pretty(self).map_err(io::Error::other)?;
+        std::fs::write(path, text + "\n")
+    }
+}
+
+/// Seconds of a duration, as `f64`.
+pub fn seconds(d: Duration) -> f64 {
+    d.as_secs_f64()
+}

@@ -1,0 +1,971 @@
+//! Scenario files (TOML): which FMUs, their parameters, the connections, the time grid, the
+//! coupling algorithm and the recorded outputs. `docs/scenario.md` documents every key.
+//!
+//! Parsing happens in two stages. [`Scenario::from_file`] checks everything that needs no FMU
+//! (syntax, unknown keys, types, time grid, instance names, FMU files present);
+//! [`Scenario::resolve`] checks names against the FMUs' variable tables and produces a
+//! [`SystemPlan`]. Errors name the file, the key, the variable and what was expected.
+
+use std::collections::{BTreeMap, HashMap};
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::names::suggestion;
+use crate::slave::{Causality, SlaveDescription, VariableType};
+
+/// The embedded default scenario of `metachron run` without a scenario file: the
+/// oscillator-damper test pair from `target/fmu`, paths relative to the working directory.
+/// To change the default run, change this file.
+pub const DEFAULT_SCENARIO: &str = include_str!("default_scenario.toml");
+
+/// A problem with a scenario.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    /// The file cannot be read.
+    #[error("{}: cannot read the scenario: {source}", file.display())]
+    Io {
+        /// The scenario file.
+        file: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// TOML syntax, an unknown key or a value of the wrong type.
+    #[error("{}: {message}", file.display())]
+    Syntax {
+        /// The scenario file.
+        file: PathBuf,
+        /// The TOML reader's message (line, column, key, expected).
+        message: String,
+    },
+    /// A value outside what is accepted.
+    #[error("{}: key `{key}`: expected {expected}, found {found}", file.display())]
+    Value {
+        /// The scenario file.
+        file: PathBuf,
+        /// The key, e.g. `step`.
+        key: String,
+        /// What is accepted.
+        expected: String,
+        /// What was given.
+        found: String,
+    },
+    /// An FMU file does not exist.
+    #[error("{}: key `{key}`: FMU file not found: {}{hint}", file.display(), path.display())]
+    MissingFmu {
+        /// The scenario file.
+        file: PathBuf,
+        /// The key, e.g. `fmu[0].path`.
+        key: String,
+        /// The resolved path.
+        path: PathBuf,
+        /// How to get it.
+        hint: String,
+    },
+    /// A name that is not an FMU instance of the scenario.
+    #[error("{}: key `{key}`: no FMU instance named `{name}`{}", file.display(), suggestion(name, known, "instances"))]
+    UnknownInstance {
+        /// The scenario file.
+        file: PathBuf,
+        /// The key.
+        key: String,
+        /// The name given.
+        name: String,
+        /// The instances of the scenario.
+        known: Vec<String>,
+    },
+    /// A variable that the instance does not have (with that role).
+    #[error(
+        "{}: key `{key}`: instance `{instance}` ({model}) has no {expected} named `{variable}`{}",
+        file.display(), suggestion(variable, known, expected_plural)
+    )]
+    UnknownVariable {
+        /// The scenario file.
+        file: PathBuf,
+        /// The key.
+        key: String,
+        /// The instance.
+        instance: String,
+        /// The instance's model name.
+        model: String,
+        /// The variable name given.
+        variable: String,
+        /// The role expected, e.g. `parameter`.
+        expected: &'static str,
+        /// The same, plural, for the list of candidates.
+        expected_plural: &'static str,
+        /// The variables of that role.
+        known: Vec<String>,
+    },
+    /// An FMU that cannot be used.
+    #[error("{}: key `{key}`: {source}", file.display())]
+    Load {
+        /// The scenario file.
+        file: PathBuf,
+        /// The key, e.g. `fmu[1].path`.
+        key: String,
+        /// The loader's error.
+        source: crate::loader::LoadError,
+    },
+}
+
+/// The coupling algorithm, key `coupling.algorithm`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AlgorithmKind {
+    /// All slaves step in parallel with the inputs of the previous communication point.
+    Jacobi,
+    /// Slaves step one after another in `coupling.order`; each sees the new outputs of those
+    /// before it. The splitting of the paper's Section 4.4 (structure first, then fluid).
+    GaussSeidel,
+    /// Strong coupling: Jacobi steps repeated within the communication interval from the saved
+    /// FMU state, the coupling inputs updated with Aitken's dynamic relaxation until the
+    /// interface residual vanishes.
+    Aitken,
+}
+
+impl AlgorithmKind {
+    /// The name used in scenario files.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            AlgorithmKind::Jacobi => "jacobi",
+            AlgorithmKind::GaussSeidel => "gauss-seidel",
+            AlgorithmKind::Aitken => "aitken",
+        }
+    }
+}
+
+/// What to do when a slave discards a step (`fmi2Discard`), key `coupling.on_discard`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum OnDiscard {
+    /// Stop with a message naming the time and the instance.
+    #[default]
+    Stop,
+    /// Roll all slaves back to the start of the step and retry with half the step (repeatedly,
+    /// down to `coupling.min_step`). Needs `canGetAndSetFMUstate` on every FMU.
+    Halve,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScenarioToml {
+    #[serde(default)]
+    name: Option<String>,
+    #[serde(default)]
+    start_time: f64,
+    stop_time: f64,
+    step: f64,
+    #[serde(default = "yes")]
+    auto_connect: bool,
+    #[serde(default)]
+    coupling: CouplingToml,
+    #[serde(rename = "fmu")]
+    fmus: Vec<FmuToml>,
+    #[serde(default, rename = "connection")]
+    connections: Vec<ConnectionToml>,
+    #[serde(default)]
+    output: OutputToml,
+}
+
+fn yes() -> bool {
+    true
+}
+
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct CouplingToml {
+    #[serde(default)]
+    algorithm: Option<AlgorithmKind>,
+    #[serde(default)]
+    order: Option<Vec<String>>,
+    #[serde(default)]
+    on_discard: OnDiscard,
+    #[serde(default)]
+    min_step: Option<f64>,
+    #[serde(default)]
+    max_iterations: Option<u32>,
+    #[serde(default)]
+    rel_tolerance: Option<f64>,
+    #[serde(default)]
+    abs_tolerance: Option<f64>,
+    #[serde(default)]
+    initial_relaxation: Option<f64>,
+    #[serde(default)]
+    max_relaxation: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FmuToml {
+    name: String,
+    path: PathBuf,
+    #[serde(default)]
+    parameters: BTreeMap<String, toml::Value>,
+    #[serde(default)]
+    logging: bool,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ConnectionToml {
+    from: String,
+    to: String,
+}
+
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct OutputToml {
+    #[serde(default)]
+    variables: Option<Vec<String>>,
+    #[serde(default)]
+    every: Option<u64>,
+    #[serde(default)]
+    progress_interval: Option<f64>,
+}
+
+/// Settings of the strong-coupling (`aitken`) algorithm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AitkenSettings {
+    /// Iterations per communication step before giving up (default: 50).
+    pub max_iterations: u32,
+    /// Relative tolerance on the interface residual (default: `1e-10`).
+    pub rel_tolerance: f64,
+    /// Absolute tolerance on the interface residual, in the inputs' units (default: `1e-12`).
+    pub abs_tolerance: f64,
+    /// Relaxation factor of the first iteration of each step (default: `0.5`).
+    pub initial_relaxation: f64,
+    /// Bound on the magnitude of the Aitken factor (default: `1.0`).
+    pub max_relaxation: f64,
+}
+
+impl Default for AitkenSettings {
+    fn default() -> Self {
+        AitkenSettings {
+            max_iterations: 50,
+            rel_tolerance: 1e-10,
+            abs_tolerance: 1e-12,
+            initial_relaxation: 0.5,
+            max_relaxation: 1.0,
+        }
+    }
+}
+
+/// The `[coupling]` table after checks.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CouplingConfig {
+    /// The algorithm (default: `gauss-seidel`).
+    pub algorithm: AlgorithmKind,
+    /// Gauss-Seidel order as indices of `fmu` entries (default: their order in the file).
+    pub order: Vec<usize>,
+    /// Reaction to `fmi2Discard`.
+    pub on_discard: OnDiscard,
+    /// Smallest step the halving may reach [s] (default: `step / 1024`).
+    pub min_step: f64,
+    /// Strong-coupling settings (used by `aitken`).
+    pub aitken: AitkenSettings,
+}
+
+/// One `[[fmu]]` entry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FmuEntry {
+    /// Instance name (unique, no `.`).
+    pub name: String,
+    /// The FMU file, resolved against the scenario's folder.
+    pub path: PathBuf,
+    /// Parameter (and input start) values by variable name.
+    pub parameters: BTreeMap<String, toml::Value>,
+    /// `loggingOn` for the instance.
+    pub logging: bool,
+}
+
+/// An `inst.var` reference as written in the file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct QualifiedName {
+    /// Index of the instance among the `fmu` entries.
+    pub instance: usize,
+    /// The variable name (may contain dots, e.g. `cilium[1].r[2,1]`).
+    pub variable: String,
+}
+
+/// One `[[connection]]` entry.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ConnectionEntry {
+    /// The output.
+    pub from: QualifiedName,
+    /// The input.
+    pub to: QualifiedName,
+}
+
+/// The `[output]` table after checks.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputConfig {
+    /// Recorded variables; `None` records every Real output of every instance.
+    pub variables: Option<Vec<QualifiedName>>,
+    /// Record every n-th communication point (default: 1).
+    pub every: u64,
+    /// Seconds of wall time between progress lines on stderr (default: 1).
+    pub progress_interval: f64,
+}
+
+/// A checked scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// Where it came from (for messages).
+    pub file: PathBuf,
+    /// Name, for the SSP and the summary (default: the file stem).
+    pub name: String,
+    /// Start time [s] (default: 0).
+    pub start_time: f64,
+    /// Stop time [s].
+    pub stop_time: f64,
+    /// Communication step [s].
+    pub step: f64,
+    /// Wire same-name outputs to inputs automatically (default: true).
+    pub auto_connect: bool,
+    /// The coupling algorithm and its settings.
+    pub coupling: CouplingConfig,
+    /// The FMU instances.
+    pub fmus: Vec<FmuEntry>,
+    /// The explicit connections.
+    pub connections: Vec<ConnectionEntry>,
+    /// What is recorded.
+    pub output: OutputConfig,
+}
+
+/// A value for a parameter or input start value, checked against the variable's type.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StartValue {
+    /// For a Real variable.
+    Real(f64),
+    /// For an Integer or Enumeration variable.
+    Integer(i32),
+    /// For a Boolean variable.
+    Boolean(bool),
+    /// For a String variable.
+    String(String),
+}
+
+impl fmt::Display for StartValue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StartValue::Real(v) => write!(f, "{v:?}"),
+            StartValue::Integer(v) => write!(f, "{v}"),
+            StartValue::Boolean(v) => write!(f, "{v}"),
+            StartValue::String(v) => write!(f, "{v}"),
+        }
+    }
+}
+
+/// A variable of an instance: indices into the instance list and its variable table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct VarRef {
+    /// Instance index.
+    pub instance: usize,
+    /// Variable index in the instance's [`SlaveDescription::variables`].
+    pub variable: usize,
+}
+
+/// A resolved connection from an output to an input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Connection {
+    /// The output.
+    pub from: VarRef,
+    /// The input.
+    pub to: VarRef,
+    /// Added by `auto_connect`.
+    pub automatic: bool,
+}
+
+/// The scenario resolved against the slaves' variable tables.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemPlan {
+    /// Instance names.
+    pub instances: Vec<String>,
+    /// Connections, explicit ones first.
+    pub connections: Vec<Connection>,
+    /// Parameter and input start values.
+    pub start_values: Vec<(VarRef, StartValue)>,
+    /// Recorded variables, in column order.
+    pub recorded: Vec<VarRef>,
+}
+
+impl Scenario {
+    /// Reads and checks a scenario file; relative FMU paths are resolved against its folder.
+    pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+            file: path.to_owned(),
+            source,
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        Self::from_toml(&text, path, base)
+    }
+
+    /// The embedded default scenario, FMU paths resolved against `base` (the working directory
+    /// for `metachron run`).
+    pub fn default_scenario(base: &Path) -> Result<Self, ScenarioError> {
+        Self::from_toml(
+            DEFAULT_SCENARIO,
+            Path::new("<embedded default scenario>"),
+            base,
+        )
+    }
+
+    /// Parses and checks scenario text; `file` names it in messages, relative paths are
+    /// resolved against `base`.
+    pub fn from_toml(text: &str, file: &Path, base: &Path) -> Result<Self, ScenarioError> {
+        let raw: ScenarioToml = toml::from_str(text).map_err(|e| ScenarioError::Syntax {
+            file: file.to_owned(),
+            message: e.to_string().trim_end().to_owned(),
+        })?;
+        let value_error = |key: &str, expected: &str, found: String| ScenarioError::Value {
+            file: file.to_owned(),
+            key: key.to_owned(),
+            expected: expected.to_owned(),
+            found,
+        };
+        let finite = |key: &str, v: f64| {
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(value_error(
+                    key,
+                    "a finite number of seconds",
+                    format!("{v}"),
+                ))
+            }
+        };
+        let start_time = finite("start_time", raw.start_time)?;
+        let stop_time = finite("stop_time", raw.stop_time)?;
+        if stop_time <= start_time {
+            return Err(value_error(
+                "stop_time",
+                &format!("a time after start_time = {start_time} s"),
+                format!("{stop_time}"),
+            ));
+        }
+        let step = finite("step", raw.step)?;
+        if step <= 0.0 {
+            return Err(value_error(
+                "step",
+                "a positive communication step [s]",
+                format!("{step}"),
+            ));
+        }
+
+        if raw.fmus.is_empty() {
+            return Err(value_error(
+                "fmu",
+                "at least one [[fmu]] entry",
+                "none".to_owned(),
+            ));
+        }
+        let mut fmus = Vec::with_capacity(raw.fmus.len());
+        for (i, fmu) in raw.fmus.into_iter().enumerate() {
+            let key = format!("fmu[{i}].name");
+            if fmu.name.is_empty()
+                || fmu.name.contains('.')
+                || fmu.name.contains(char::is_whitespace)
+            {
+                return Err(value_error(
+                    &key,
+                    "a non-empty instance name without `.` or spaces",
+                    format!("{:?}", fmu.name),
+                ));
+            }
+            if fmus.iter().any(|f: &FmuEntry| f.name == fmu.name) {
+                return Err(value_error(
+                    &key,
+                    "a unique instance name",
+                    format!("a second `{}`", fmu.name),
+                ));
+            }
+            let path = base.join(&fmu.path);
+            if !path.is_file() {
+                let hint = if path.components().any(|c| c.as_os_str() == "fmu")
+                    && path.components().any(|c| c.as_os_str() == "target")
+                {
+                    "; build the project's FMUs with `cargo xtask fmu` in the repository root"
+                        .to_owned()
+                } else {
+                    format!(" (relative paths are resolved against {})", base.display())
+                };
+                return Err(ScenarioError::MissingFmu {
+                    file: file.to_owned(),
+                    key: format!("fmu[{i}].path"),
+                    path,
+                    hint,
+                });
+            }
+            fmus.push(FmuEntry {
+                name: fmu.name,
+                path,
+                parameters: fmu.parameters,
+                logging: fmu.logging,
+            });
+        }
+        let names: Vec<String> = fmus.iter().map(|f| f.name.clone()).collect();
+        let instance = |key: &str, name: &str| {
+            names
+                .iter()
+                .position(|n| n == name)
+                .ok_or_else(|| ScenarioError::UnknownInstance {
+                    file: file.to_owned(),
+                    key: key.to_owned(),
+                    name: name.to_owned(),
+                    known: names.clone(),
+                })
+        };
+        let qualified = |key: &str, text: &str| -> Result<QualifiedName, ScenarioError> {
+            let Some((inst, var)) = text.split_once('.') else {
+                return Err(value_error(key, "`instance.variable`", format!("{text:?}")));
+            };
+            if var.is_empty() {
+                return Err(value_error(key, "`instance.variable`", format!("{text:?}")));
+            }
+            Ok(QualifiedName {
+                instance: instance(key, inst)?,
+                variable: var.to_owned(),
+            })
+        };
+
+        let mut connections = Vec::with_capacity(raw.connections.len());
+        for (i, c) in raw.connections.iter().enumerate() {
+            connections.push(ConnectionEntry {
+                from: qualified(&format!("connection[{i}].from"), &c.from)?,
+                to: qualified(&format!("connection[{i}].to"), &c.to)?,
+            });
+        }
+
+        let c = raw.coupling;
+        let algorithm = c.algorithm.unwrap_or(AlgorithmKind::GaussSeidel);
+        let order = match c.order {
+            None => (0..fmus.len()).collect(),
+            Some(order) => {
+                if algorithm != AlgorithmKind::GaussSeidel {
+                    return Err(value_error(
+                        "coupling.order",
+                        "no `order` (it applies to algorithm = \"gauss-seidel\" only)",
+                        format!("an order with algorithm = \"{}\"", algorithm.as_str()),
+                    ));
+                }
+                let mut indices = Vec::with_capacity(order.len());
+                for (i, name) in order.iter().enumerate() {
+                    let index = instance(&format!("coupling.order[{i}]"), name)?;
+                    if indices.contains(&index) {
+                        return Err(value_error(
+                            &format!("coupling.order[{i}]"),
+                            "each instance once",
+                            format!("`{name}` twice"),
+                        ));
+                    }
+                    indices.push(index);
+                }
+                if let Some(missing) = (0..fmus.len()).find(|i| !indices.contains(i)) {
+                    return Err(value_error(
+                        "coupling.order",
+                        "every instance once",
+                        format!("a list without `{}`", names[missing]),
+                    ));
+                }
+                indices
+            }
+        };
+        let aitken_keys = [
+            ("max_iterations", c.max_iterations.is_some()),
+            ("rel_tolerance", c.rel_tolerance.is_some()),
+            ("abs_tolerance", c.abs_tolerance.is_some()),
+            ("initial_relaxation", c.initial_relaxation.is_some()),
+            ("max_relaxation", c.max_relaxation.is_some()),
+        ];
+        if algorithm != AlgorithmKind::Aitken
+            && let Some((key, _)) = aitken_keys.iter().find(|(_, given)| *given)
+        {
+            return Err(value_error(
+                &format!("coupling.{key}"),
+                "no such key (it applies to algorithm = \"aitken\" only)",
+                format!("`{key}` with algorithm = \"{}\"", algorithm.as_str()),
+            ));
+        }
+        let defaults = AitkenSettings::default();
+        let positive = |key: &str, v: Option<f64>, default: f64| match v {
+            None => Ok(default),
+            Some(v) if v.is_finite() && v > 0.0 => Ok(v),
+            Some(v) => Err(value_error(key, "a positive number", format!("{v}"))),
+        };
+        let aitken = AitkenSettings {
+            max_iterations: match c.max_iterations {
+                None => defaults.max_iterations,
+                Some(0) => {
+                    return Err(value_error(
+                        "coupling.max_iterations",
+                        "at least 1",
+                        "0".to_owned(),
+                    ));
+                }
+                Some(n) => n,
+            },
+            rel_tolerance: positive(
+                "coupling.rel_tolerance",
+                c.rel_tolerance,
+                defaults.rel_tolerance,
+            )?,
+            abs_tolerance: positive(
+                "coupling.abs_tolerance",
+                c.abs_tolerance,
+                defaults.abs_tolerance,
+            )?,
+            initial_relaxation: positive(
+                "coupling.initial_relaxation",
+                c.initial_relaxation,
+                defaults.initial_relaxation,
+            )?,
+            max_relaxation: positive(
+                "coupling.max_relaxation",
+                c.max_relaxation,
+                defaults.max_relaxation,
+            )?,
+        };
+        if c.min_step.is_some() && c.on_discard != OnDiscard::Halve {
+            return Err(value_error(
+                "coupling.min_step",
+                "no `min_step` (it applies to on_discard = \"halve\" only)",
+                "min_step with on_discard = \"stop\"".to_owned(),
+            ));
+        }
+        let min_step = positive("coupling.min_step", c.min_step, step / 1024.0)?;
+
+        let o = raw.output;
+        let variables = match o.variables {
+            None => None,
+            Some(list) => Some(
+                list.iter()
+                    .enumerate()
+                    .map(|(i, v)| qualified(&format!("output.variables[{i}]"), v))
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+        };
+        let every = match o.every {
+            None => 1,
+            Some(0) => return Err(value_error("output.every", "at least 1", "0".to_owned())),
+            Some(n) => n,
+        };
+        let progress_interval = positive("output.progress_interval", o.progress_interval, 1.0)?;
+
+        let name = raw.name.unwrap_or_else(|| {
+            file.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .filter(|s| !s.starts_with('<'))
+                .unwrap_or_else(|| "default".to_owned())
+        });
+        Ok(Scenario {
+            file: file.to_owned(),
+            name,
+            start_time,
+            stop_time,
+            step,
+            auto_connect: raw.auto_connect,
+            coupling: CouplingConfig {
+                algorithm,
+                order,
+                on_discard: c.on_discard,
+                min_step,
+                aitken,
+            },
+            fmus,
+            connections,
+            output: OutputConfig {
+                variables,
+                every,
+                progress_interval,
+            },
+        })
+    }
+
+    /// Number of communication steps and the grid `t_n = start_time + n * step`; the last
+    /// step is shortened to end at `stop_time` unless the span is a whole number of steps
+    /// (to a relative 1e-9).
+    pub fn communication_points(&self) -> u64 {
+        let n = (self.stop_time - self.start_time) / self.step;
+        let rounded = n.round();
+        if (n - rounded).abs() <= 1e-9 * rounded.max(1.0) {
+            rounded as u64
+        } else {
+            n.ceil() as u64
+        }
+    }
+
+    /// The time of communication point `n` (`n <= communication_points()`).
+    pub fn time_at(&self, n: u64) -> f64 {
+        if n >= self.communication_points() {
+            self.stop_time
+        } else {
+            self.start_time + n as f64 * self.step
+        }
+    }
+
+    /// Checks names against the slaves' variable tables (one description per `fmu` entry, in
+    /// order) and resolves connections (explicit, then automatic), start values and the
+    /// recorded variables.
+    pub fn resolve(&self, descriptions: &[&SlaveDescription]) -> Result<SystemPlan, ScenarioError> {
+        let file = &self.file;
+        let unknown = |key: String,
+                       instance: usize,
+                       variable: &str,
+                       expected,
+                       expected_plural,
+                       causalities: &[Causality]| {
+            let d = descriptions[instance];
+            ScenarioError::UnknownVariable {
+                file: file.clone(),
+                key,
+                instance: self.fmus[instance].name.clone(),
+                model: d.model_name.clone(),
+                variable: variable.to_owned(),
+                expected,
+                expected_plural,
+                known: d
+                    .names_with(causalities)
+                    .into_iter()
+                    .map(str::to_owned)
+                    .collect(),
+            }
+        };
+        let value_error = |key: String, expected: String, found: String| ScenarioError::Value {
+            file: file.clone(),
+            key,
+            expected,
+            found,
+        };
+        let find =
+            |key: &str, q: &QualifiedName, causality: Causality| -> Result<VarRef, ScenarioError> {
+                let (expected, plural) = match causality {
+                    Causality::Output => ("output", "outputs"),
+                    _ => ("input", "inputs"),
+                };
+                let d = descriptions[q.instance];
+                match d.variable(&q.variable) {
+                    Some((index, v)) if v.causality == causality => {
+                        if v.variable_type != VariableType::Real {
+                            return Err(value_error(
+                                key.to_owned(),
+                                "a Real variable (only Real values are exchanged)".to_owned(),
+                                format!(
+                                    "{} `{}.{}`",
+                                    v.variable_type, self.fmus[q.instance].name, v.name
+                                ),
+                            ));
+                        }
+                        Ok(VarRef {
+                            instance: q.instance,
+                            variable: index,
+                        })
+                    }
+                    _ => Err(unknown(
+                        key.to_owned(),
+                        q.instance,
+                        &q.variable,
+                        expected,
+                        plural,
+                        &[causality],
+                    )),
+                }
+            };
+
+        let mut connections: Vec<Connection> = Vec::new();
+        for (i, c) in self.connections.iter().enumerate() {
+            let from = find(&format!("connection[{i}].from"), &c.from, Causality::Output)?;
+            let to = find(&format!("connection[{i}].to"), &c.to, Causality::Input)?;
+            if let Some(j) = connections.iter().position(|k| k.to == to) {
+                return Err(value_error(
+                    format!("connection[{i}].to"),
+                    "each input fed by one connection".to_owned(),
+                    format!(
+                        "`{}.{}` already fed by connection[{j}]",
+                        self.fmus[to.instance].name, c.to.variable
+                    ),
+                ));
+            }
+            connections.push(Connection {
+                from,
+                to,
+                automatic: false,
+            });
+        }
+        if self.auto_connect {
+            let mut outputs: HashMap<&str, Vec<VarRef>> = HashMap::new();
+            for (i, d) in descriptions.iter().enumerate() {
+                for (j, v) in d.variables.iter().enumerate() {
+                    if v.causality == Causality::Output && v.variable_type == VariableType::Real {
+                        outputs.entry(v.name.as_str()).or_default().push(VarRef {
+                            instance: i,
+                            variable: j,
+                        });
+                    }
+                }
+            }
+            for (i, d) in descriptions.iter().enumerate() {
+                for (j, v) in d.variables.iter().enumerate() {
+                    let to = VarRef {
+                        instance: i,
+                        variable: j,
+                    };
+                    if v.causality != Causality::Input
+                        || v.variable_type != VariableType::Real
+                        || connections.iter().any(|c| c.to == to)
+                    {
+                        continue;
+                    }
+                    let sources: Vec<VarRef> = outputs
+                        .get(v.name.as_str())
+                        .map(|s| s.iter().copied().filter(|s| s.instance != i).collect())
+                        .unwrap_or_default();
+                    match sources.as_slice() {
+                        [] => {}
+                        [from] => connections.push(Connection {
+                            from: *from,
+                            to,
+                            automatic: true,
+                        }),
+                        several => {
+                            let names: Vec<String> = several
+                                .iter()
+                                .map(|s| format!("`{}.{}`", self.fmus[s.instance].name, v.name))
+                                .collect();
+                            return Err(value_error(
+                                "auto_connect".to_owned(),
+                                format!(
+                                    "one output named `{}` for input `{}.{}`, or an explicit [[connection]] to it",
+                                    v.name, self.fmus[i].name, v.name
+                                ),
+                                names.join(", "),
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+
+        let mut start_values = Vec::new();
+        for (i, fmu) in self.fmus.iter().enumerate() {
+            let d = descriptions[i];
+            for (name, value) in &fmu.parameters {
+                let key = format!("fmu[{i}].parameters.{name}");
+                let settable = [Causality::Parameter, Causality::Input];
+                let Some((index, v)) = d
+                    .variable(name)
+                    .filter(|(_, v)| settable.contains(&v.causality))
+                else {
+                    return Err(unknown(
+                        key,
+                        i,
+                        name,
+                        "parameter or input",
+                        "parameters and inputs",
+                        &settable,
+                    ));
+                };
+                let found = || format!("{} `{value}`", value.type_str());
+                let start = match (v.variable_type, value) {
+                    (VariableType::Real, toml::Value::Float(x)) => StartValue::Real(*x),
+                    (VariableType::Real, toml::Value::Integer(x)) => StartValue::Real(*x as f64),
+                    (
+                        VariableType::Integer | VariableType::Enumeration,
+                        toml::Value::Integer(x),
+                    ) => StartValue::Integer(i32::try_from(*x).map_err(|_| {
+                        value_error(key.clone(), "a 32-bit integer".to_owned(), found())
+                    })?),
+                    (VariableType::Boolean, toml::Value::Boolean(b)) => StartValue::Boolean(*b),
+                    (VariableType::String, toml::Value::String(s)) => StartValue::String(s.clone()),
+                    (t, _) => {
+                        let expected = match t {
+                            VariableType::Real => "a number (Real)",
+                            VariableType::Integer | VariableType::Enumeration => "an integer",
+                            VariableType::Boolean => "true or false (Boolean)",
+                            VariableType::String => "a string",
+                        };
+                        return Err(value_error(
+                            key,
+                            format!("{expected} for `{}.{name}`", fmu.name),
+                            found(),
+                        ));
+                    }
+                };
+                start_values.push((
+                    VarRef {
+                        instance: i,
+                        variable: index,
+                    },
+                    start,
+                ));
+            }
+        }
+
+        let recorded = match &self.output.variables {
+            None => descriptions
+                .iter()
+                .enumerate()
+                .flat_map(|(i, d)| {
+                    d.variables
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| {
+                            v.causality == Causality::Output
+                                && v.variable_type == VariableType::Real
+                        })
+                        .map(move |(j, _)| VarRef {
+                            instance: i,
+                            variable: j,
+                        })
+                })
+                .collect(),
+            Some(list) => {
+                let mut recorded = Vec::with_capacity(list.len());
+                for (k, q) in list.iter().enumerate() {
+                    let key = format!("output.variables[{k}]");
+                    let d = descriptions[q.instance];
+                    let Some((index, v)) = d.variable(&q.variable) else {
+                        let all = [
+                            Causality::Output,
+                            Causality::Input,
+                            Causality::Parameter,
+                            Causality::CalculatedParameter,
+                            Causality::Local,
+                        ];
+                        return Err(unknown(
+                            key,
+                            q.instance,
+                            &q.variable,
+                            "variable",
+                            "variables",
+                            &all,
+                        ));
+                    };
+                    if v.variable_type != VariableType::Real {
+                        return Err(value_error(
+                            key,
+                            "a Real variable (only Real values are recorded)".to_owned(),
+                            format!(
+                                "{} `{}.{}`",
+                                v.variable_type, self.fmus[q.instance].name, v.name
+                            ),
+                        ));
+                    }
+                    recorded.push(VarRef {
+                        instance: q.instance,
+                        variable: index,
+                    });
+                }
+                recorded
+            }
+        };
+
+        Ok(SystemPlan {
+            instances: self.fmus.iter().map(|f| f.name.clone()).collect(),
+            connections,
+            start_values,
+            recorded,
+        })
+    }
+}

@@ -1,0 +1,324 @@
+//! A scenario made runnable: FMUs loaded, names resolved, the coupled system and its
+//! algorithm built; and the run loop that writes the results.
+
+use std::io;
+use std::path::{Path, PathBuf};
+use std::rc::Rc;
+use std::time::{Duration, Instant};
+
+use crate::coupling::{
+    Aitken, CoupledSystem, CouplingAlgorithm, CouplingError, GaussSeidel, Jacobi,
+};
+use crate::loader::FmuArchive;
+use crate::output::{CsvRecorder, InstanceTime, Summary, seconds};
+use crate::scenario::{AlgorithmKind, OnDiscard, Scenario, ScenarioError, SystemPlan};
+use crate::slave::{Slave, SlaveDescription};
+
+/// Why a run failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The scenario or an FMU is not usable.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// The coupled simulation stopped.
+    #[error("{}: {source}", file.display())]
+    Coupling {
+        /// The scenario file.
+        file: PathBuf,
+        /// The cause.
+        source: CouplingError,
+    },
+    /// An output file cannot be written.
+    #[error("{}: cannot write: {source}", path.display())]
+    Output {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: io::Error,
+    },
+}
+
+/// A loaded, resolved scenario, ready to run.
+#[derive(Debug)]
+pub struct Simulation {
+    scenario: Scenario,
+    archives: Vec<Rc<FmuArchive>>,
+    plan: SystemPlan,
+    system: CoupledSystem,
+    algorithm: Box<dyn CouplingAlgorithm>,
+    setup: Duration,
+    warnings: Vec<String>,
+}
+
+impl Simulation {
+    /// Loads the FMUs of `scenario`, resolves its names and instantiates the slaves.
+    pub fn new(scenario: Scenario) -> Result<Self, ScenarioError> {
+        let started = Instant::now();
+        let mut archives: Vec<Rc<FmuArchive>> = Vec::with_capacity(scenario.fmus.len());
+        let mut warnings = Vec::new();
+        for (i, fmu) in scenario.fmus.iter().enumerate() {
+            let load = |source| ScenarioError::Load {
+                file: scenario.file.clone(),
+                key: format!("fmu[{i}].path"),
+                source,
+            };
+            let archive = match archives.iter().find(|a| a.path() == fmu.path) {
+                Some(a) => Rc::clone(a),
+                None => {
+                    let a = Rc::new(FmuArchive::open(&fmu.path).map_err(load)?);
+                    for w in a.warnings() {
+                        warnings.push(format!("{}: modelDescription.xml: {w}", fmu.path.display()));
+                    }
+                    a
+                }
+            };
+            archives.push(archive);
+        }
+        let descriptions: Vec<&SlaveDescription> =
+            archives.iter().map(|a| a.description()).collect();
+        let plan = scenario.resolve(&descriptions)?;
+        let mut slaves: Vec<Box<dyn Slave>> = Vec::with_capacity(archives.len());
+        for (i, (archive, fmu)) in archives.iter().zip(&scenario.fmus).enumerate() {
+            let slave = archive
+                .instantiate(&fmu.name, fmu.logging)
+                .map_err(|source| ScenarioError::Load {
+                    file: scenario.file.clone(),
+                    key: format!("fmu[{i}].path"),
+                    source,
+                })?;
+            slaves.push(Box::new(slave));
+        }
+        let system = CoupledSystem::new(slaves, &plan);
+        warnings.extend(system.warnings().iter().cloned());
+        let algorithm = build_algorithm(&scenario, &system);
+        Ok(Simulation {
+            scenario,
+            archives,
+            plan,
+            system,
+            algorithm,
+            setup: started.elapsed(),
+            warnings,
+        })
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The resolved plan.
+    pub fn plan(&self) -> &SystemPlan {
+        &self.plan
+    }
+
+    /// Warnings found while loading and planning.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// Column names of `results.csv` after `time`: `instance.variable`.
+    pub fn columns(&self) -> Vec<String> {
+        self.plan
+            .recorded
+            .iter()
+            .map(|r| {
+                format!(
+                    "{}.{}",
+                    self.plan.instances[r.instance],
+                    self.archives[r.instance].description().variables[r.variable].name
+                )
+            })
+            .collect()
+    }
+
+    /// Writes the system as an SSP archive.
+    pub fn write_ssp(&self, path: &Path) -> Result<(), RunError> {
+        let descriptions: Vec<&SlaveDescription> =
+            self.archives.iter().map(|a| a.description()).collect();
+        crate::ssp::write_ssp(path, &self.scenario, &self.plan, &descriptions).map_err(|source| {
+            RunError::Output {
+                path: path.to_owned(),
+                source,
+            }
+        })
+    }
+
+    /// Runs to the stop time, writing rows to `recorder` and progress lines to stderr when
+    /// `progress` is set. Returns the summary also when the coupling fails (with `completed`
+    /// false and the error), after flushing the rows written so far.
+    pub fn run(
+        &mut self,
+        mut recorder: Option<&mut CsvRecorder>,
+        progress: bool,
+    ) -> (Summary, Option<RunError>) {
+        let started = Instant::now();
+        let mut end_time = self.scenario.start_time;
+        let result = self.run_loop(&mut recorder, progress, &mut end_time);
+        let loop_time = started.elapsed();
+        let mut error = result.err();
+        if let Some(r) = recorder.as_deref_mut()
+            && let Err(source) = r.flush()
+            && error.is_none()
+        {
+            error = Some(RunError::Output {
+                path: r.path().to_owned(),
+                source,
+            });
+        }
+        let clock = self.system.stopwatch();
+        let counters = self.system.counters();
+        let instances: Vec<InstanceTime> = self
+            .system
+            .names()
+            .iter()
+            .enumerate()
+            .map(|(i, name)| InstanceTime {
+                instance: name.clone(),
+                seconds: seconds(clock.instance(i)),
+            })
+            .collect();
+        let master = seconds(clock.master());
+        let summary = Summary {
+            scenario: self.scenario.name.clone(),
+            algorithm: self.algorithm.name().to_owned(),
+            completed: error.is_none(),
+            error: error.as_ref().map(|e| e.to_string()),
+            start_time: self.scenario.start_time,
+            stop_time: self.scenario.stop_time,
+            end_time,
+            step: self.scenario.step,
+            steps: counters.steps,
+            rejected_steps: counters.rejected_steps,
+            iterations: counters.iterations,
+            rows: recorder.as_ref().map_or(0, |r| r.rows()),
+            setup_seconds: seconds(self.setup),
+            loop_seconds: seconds(loop_time),
+            master_seconds: master,
+            master_seconds_per_step: if counters.steps > 0 {
+                master / counters.steps as f64
+            } else {
+                0.0
+            },
+            instances,
+            warnings: self.warnings.clone(),
+        };
+        (summary, error)
+    }
+
+    fn run_loop(
+        &mut self,
+        recorder: &mut Option<&mut CsvRecorder>,
+        progress: bool,
+        end_time: &mut f64,
+    ) -> Result<(), RunError> {
+        let s = &self.scenario;
+        let file = s.file.clone();
+        let coupling = |source| RunError::Coupling {
+            file: file.clone(),
+            source,
+        };
+        let halve = (s.coupling.on_discard == OnDiscard::Halve).then_some(s.coupling.min_step);
+        if halve.is_some() {
+            self.system
+                .require_rollback("coupling.on_discard = \"halve\"")
+                .map_err(coupling)?;
+        }
+        if self.algorithm.needs_rollback() {
+            self.system
+                .require_rollback("coupling.algorithm = \"aitken\"")
+                .map_err(coupling)?;
+        }
+        self.system
+            .set_rollback_possible(halve.is_some() || self.algorithm.needs_rollback());
+        self.system
+            .initialize(s.start_time, s.stop_time, &self.plan)
+            .map_err(coupling)?;
+        let n = s.communication_points();
+        let every = s.output.every;
+        let interval = Duration::from_secs_f64(s.output.progress_interval);
+        let wall_start = Instant::now();
+        let mut last_report = wall_start;
+        let record = |system: &mut CoupledSystem,
+                      recorder: &mut Option<&mut CsvRecorder>,
+                      t: f64|
+         -> Result<(), RunError> {
+            if let Some(r) = recorder.as_deref_mut() {
+                let values = system.recorded(t).map_err(coupling)?;
+                r.row(t, values).map_err(|source| RunError::Output {
+                    path: r.path().to_owned(),
+                    source,
+                })?;
+            }
+            Ok(())
+        };
+        record(&mut self.system, recorder, s.start_time)?;
+        for k in 0..n {
+            let (t0, t1) = (s.time_at(k), s.time_at(k + 1));
+            self.system
+                .advance_interval(self.algorithm.as_mut(), t0, t1, halve)
+                .map_err(coupling)?;
+            *end_time = t1;
+            if (k + 1) % every == 0 || k + 1 == n {
+                record(&mut self.system, recorder, t1)?;
+            }
+            let now = self.system.charge_master();
+            if now - last_report >= interval {
+                last_report = now;
+                if let Some(r) = recorder.as_deref_mut() {
+                    r.flush().map_err(|source| RunError::Output {
+                        path: r.path().to_owned(),
+                        source,
+                    })?;
+                }
+                if progress {
+                    let done = (t1 - s.start_time) / (s.stop_time - s.start_time);
+                    eprintln!(
+                        "metachron: t = {t1:.6} s of {} s ({:.1} %), {} steps, {:.1} s elapsed",
+                        s.stop_time,
+                        100.0 * done,
+                        k + 1,
+                        (now - wall_start).as_secs_f64()
+                    );
+                }
+            }
+        }
+        self.system.terminate(s.stop_time).map_err(coupling)?;
+        Ok(())
+    }
+}
+
+fn build_algorithm(scenario: &Scenario, system: &CoupledSystem) -> Box<dyn CouplingAlgorithm> {
+    match scenario.coupling.algorithm {
+        AlgorithmKind::Jacobi => Box::new(Jacobi),
+        AlgorithmKind::GaussSeidel => Box::new(GaussSeidel::new(scenario.coupling.order.clone())),
+        AlgorithmKind::Aitken => {
+            Box::new(Aitken::new(scenario.coupling.aitken, system.inputs().len()))
+        }
+    }
+}
+
+/// `metachron run`: runs `scenario`, writing `results.csv`, `summary.json` and `system.ssp`
+/// into `out` (created if needed). Returns the summary, or the first error (after writing
+/// what could be written).
+pub fn run_to_dir(scenario: Scenario, out: &Path, progress: bool) -> Result<Summary, RunError> {
+    let out_err = |path: &Path| {
+        let path = path.to_owned();
+        move |source| RunError::Output { path, source }
+    };
+    std::fs::create_dir_all(out).map_err(out_err(out))?;
+    let mut simulation = Simulation::new(scenario)?;
+    for w in simulation.warnings() {
+        eprintln!("metachron: warning: {w}");
+    }
+    simulation.write_ssp(&out.join("system.ssp"))?;
+    let csv = out.join("results.csv");
+    let mut recorder = CsvRecorder::create(&csv, &simulation.columns()).map_err(out_err(&csv))?;
+    let (summary, error) = simulation.run(Some(&mut recorder), progress);
+    let json = out.join("summary.json");
+    summary.write(&json).map_err(out_err(&json))?;
+    match error {
+        Some(e) => Err(e),
+        None => Ok(summary),
+    }
+}
