@@ -80,6 +80,13 @@ pub struct IntegrationParameters {
     /// A node speed above this is reported as blow-up [m/s]. Preset `1.0` m/s, about 1000 times
     /// the tip speed of the airway beat (2 pi f L = 6e-4 m/s).
     pub max_node_speed: f64,
+    /// Rotate each node's resistance tensor R with the node's tangent over the step,
+    /// R(theta) = Q R Q^T, inside the implicit solve. For resistive-force drag (a tensor of
+    /// the form zeta_t t t^T + zeta_n (I - t t^T) on a fixed node share) this makes the lagged
+    /// R exact and the implicit-resistance coupling as accurate as a monolithic solve
+    /// (second order); for other fluids it is the frame-indifferent extrapolation of their
+    /// estimate. Preset `true`.
+    pub corotate_resistance: bool,
 }
 
 /// Everything a filament structure model (or its FMU resource file) needs.
@@ -114,6 +121,7 @@ impl IntegrationParameters {
             newton_tolerance: 1e-11,
             max_newton_iterations: 30,
             max_node_speed: 1.0,
+            corotate_resistance: true,
         }
     }
 }

@@ -282,3 +282,66 @@ pub fn simulate_beat(scenario: &BeatScenario) -> Result<BeatRecord, FilamentErro
     }
     Ok(record)
 }
+
+/// Outcome of [`probe_stability`] at one communication step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StabilityVerdict {
+    /// All steps completed and the bending energy did not grow.
+    Stable {
+        /// Final over initial bending energy.
+        energy_ratio: f64,
+    },
+    /// The bending energy grew over the probe.
+    Growing {
+        /// Final over initial bending energy.
+        energy_ratio: f64,
+    },
+    /// A step failed (Newton divergence, blow-up); the scheme is unstable at this step.
+    Failed(FilamentError),
+}
+
+impl StabilityVerdict {
+    /// True for [`StabilityVerdict::Stable`].
+    pub fn is_stable(&self) -> bool {
+        matches!(self, Self::Stable { .. })
+    }
+}
+
+/// Stability probe of a coupling scheme at the communication step `dt` [s]: an unforced
+/// cilium released from a small bend that contains every mode up to the shortest (a smooth
+/// bend plus a zig-zag of 1e-3 rad) relaxes in the fluid for `steps` steps. Physically its
+/// bending energy only decays, so growth (or a failed step) means the scheme is unstable.
+pub fn probe_stability(
+    filament: &FilamentConfig,
+    fluid: &RftConfig,
+    scheme: CouplingScheme,
+    dt: f64,
+    steps: usize,
+) -> Result<StabilityVerdict, FilamentError> {
+    let mut cfg = filament.clone();
+    cfg.active.amplitude.iter_mut().for_each(|m| *m = 0.0);
+    cfg.active.mean.iter_mut().for_each(|m| *m = 0.0);
+    let model = Filament::new(cfg)?;
+    let fluid = ResistiveForceTheory::new(fluid.clone())?;
+    let n = model.segments();
+    let angles = (0..n)
+        .map(|j| {
+            let u = (j as f64 + 0.5) / n as f64;
+            0.01 * u + if j % 2 == 0 { 1e-3 } else { -1e-3 }
+        })
+        .collect();
+    let state = FilamentState::from_angles(&model, [0.0; 3], 0.0, 0.0, angles)?;
+    let e0 = model.bending_energy(&state);
+    let mut row = CoupledRow::from_states(model, fluid, scheme, vec![state])?;
+    for _ in 0..steps {
+        if let Err(e) = row.step(dt) {
+            return Ok(StabilityVerdict::Failed(e));
+        }
+    }
+    let energy_ratio = row.filament.bending_energy(&row.cilia[0].state) / e0;
+    Ok(if energy_ratio <= 1.0 {
+        StabilityVerdict::Stable { energy_ratio }
+    } else {
+        StabilityVerdict::Growing { energy_ratio }
+    })
+}

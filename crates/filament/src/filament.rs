@@ -215,6 +215,8 @@ struct Workspace {
     jac: DenseMatrix,
     rhs: Vec<f64>,
     pos: Vec<Vec3>,
+    /// Per node, d(R v)/d(tangent angle) when R co-rotates (x, y).
+    spin: Vec<[f64; 2]>,
     /// Segment normals n_j = (-sin theta_j, cos theta_j).
     normals: Vec<[f64; 2]>,
     moments: Vec<f64>,
@@ -400,6 +402,7 @@ impl Filament {
             rhs: vec![0.0; n],
             pos: vec![[0.0; 3]; nodes],
             normals: vec![[0.0; 2]; n],
+            spin: vec![[0.0; 2]; n + 1],
             moments: (0..n)
                 .map(|b| {
                     self.config
@@ -518,6 +521,7 @@ impl Filament {
         let h = self.h;
         let ei = self.config.filament.bending_rigidity;
         self.positions_from_angles(&state.base, theta, &mut ws.pos);
+        let corotate = self.config.integration.corotate_resistance;
         let kv = c0 * inv_dt; // d v / d r
         let ka = kv * kv; // d a / d r
         // Node residual force phi_i = m a + R v - F (x, y) and its tangent block W_i.
@@ -534,8 +538,35 @@ impl Filament {
             let f = loads.force[i];
             let mut phi = [m * acc[0] - f[0], m * acc[1] - f[1]];
             let mut w = [m * ka, 0.0, 0.0, m * ka];
+            ws.spin[i] = [0.0; 2];
             if let Some(r) = loads.resistance {
                 let r = &r[i];
+                let mut r = [[r[0][0], r[0][1]], [r[1][0], r[1][1]]];
+                if corotate {
+                    // R(theta) = Q R Q^T, Q the rotation of the node tangent over the step.
+                    let (sn, cs) = (node_angle(theta, i) - node_angle(&state.angles, i)).sin_cos();
+                    let q = [[cs, -sn], [sn, cs]];
+                    let mut qr = [[0.0; 2]; 2];
+                    for a in 0..2 {
+                        for b in 0..2 {
+                            qr[a][b] = q[a][0] * r[0][b] + q[a][1] * r[1][b];
+                        }
+                    }
+                    for a in 0..2 {
+                        for b in 0..2 {
+                            r[a][b] = qr[a][0] * q[b][0] + qr[a][1] * q[b][1];
+                        }
+                    }
+                    // d(R v)/d(angle) = (J R - R J) v with J the rotation generator.
+                    let jr = [
+                        [-r[1][0] - r[0][1], r[0][0] - r[1][1]],
+                        [r[0][0] - r[1][1], r[0][1] + r[1][0]],
+                    ];
+                    ws.spin[i] = [
+                        jr[0][0] * v[0] + jr[0][1] * v[1],
+                        jr[1][0] * v[0] + jr[1][1] * v[1],
+                    ];
+                }
                 phi[0] += r[0][0] * v[0] + r[0][1] * v[1];
                 phi[1] += r[1][0] * v[0] + r[1][1] * v[1];
                 w[0] += r[0][0] * kv;
@@ -584,6 +615,33 @@ impl Filament {
                 ws.jac.add(j, j + 1, -kn);
             }
         }
+        // Co-rotation of R: node i's tangent angle is (theta_{i-1} + theta_i) / 2 inside and
+        // theta_{N-1} at the tip; its derivative enters every row j < i.
+        if corotate && loads.resistance.is_some() {
+            for i in 1..=n {
+                let c = ws.spin[i];
+                let (w_lo, w_hi) = if i == n { (1.0, 0.0) } else { (0.5, 0.5) };
+                for j in 0..i {
+                    let nj = ws.normals[j];
+                    let dot = h * (nj[0] * c[0] + nj[1] * c[1]);
+                    ws.jac.add(j, i - 1, w_lo * dot);
+                    if i < n {
+                        ws.jac.add(j, i, w_hi * dot);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Tangent angle of node `i` (1 ..= N): the direction of the chord r_{i+1} - r_{i-1}, i.e. the
+/// mean of the adjacent segment angles, and the last segment's angle at the tip. This is the
+/// tangent the RFT fluid uses.
+fn node_angle(angles: &[f64], i: usize) -> f64 {
+    if i == angles.len() {
+        angles[i - 1]
+    } else {
+        0.5 * (angles[i - 1] + angles[i])
     }
 }
 

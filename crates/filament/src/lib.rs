@@ -23,7 +23,7 @@ pub mod rft;
 pub use config::{ActiveMoment, FilamentConfig, FilamentParams, IntegrationParameters};
 pub use coupling::{
     BeatRecord, BeatScenario, CiliaRow, CiliumRecord, CoupledCilium, CoupledRow, CouplingScheme,
-    simulate_beat,
+    StabilityVerdict, probe_stability, simulate_beat,
 };
 pub use error::FilamentError;
 pub use filament::{Filament, FilamentState, Mat3, NodeLoads, StepReport, Vec3};

@@ -42,18 +42,27 @@ fn filament_alone(t_end: f64, steps: usize) -> Vec<Vec3> {
     state.positions().to_vec()
 }
 
-/// Coupled with RFT through the implicit-resistance interface, from rest for `t_end`.
-fn coupled(t_end: f64, steps: usize) -> Vec<Vec3> {
-    let sc = BeatScenario::airway(1);
-    let filament = Filament::new(sc.filament).unwrap();
-    let fluid = ResistiveForceTheory::new(sc.fluid).unwrap();
-    let mut row =
-        CoupledRow::new(filament, fluid, &sc.row, CouplingScheme::ImplicitResistance).unwrap();
-    let dt = t_end / steps as f64;
-    for _ in 0..steps {
-        row.step(dt).unwrap();
+/// Coupled with RFT through the implicit-resistance interface, R co-rotated or not; from a
+/// smooth moving state (one finely resolved cycle after the start from rest) for `t_end`.
+fn coupled(corotate: bool) -> impl Fn(f64, usize) -> Vec<Vec3> {
+    move |t_end, steps| {
+        let mut sc = BeatScenario::airway(1);
+        sc.filament.integration.corotate_resistance = corotate;
+        let filament = Filament::new(sc.filament).unwrap();
+        let fluid = ResistiveForceTheory::new(sc.fluid).unwrap();
+        let scheme = CouplingScheme::ImplicitResistance;
+        let mut row = CoupledRow::new(filament.clone(), fluid.clone(), &sc.row, scheme).unwrap();
+        for _ in 0..4000 {
+            row.step(1.0 / 14.0 / 4000.0).unwrap();
+        }
+        let warm = row.cilia()[0].state.clone().without_history();
+        let mut row = CoupledRow::from_states(filament, fluid, scheme, vec![warm]).unwrap();
+        let dt = t_end / steps as f64;
+        for _ in 0..steps {
+            row.step(dt).unwrap();
+        }
+        row.cilia()[0].state.positions().to_vec()
     }
-    row.cilia()[0].state.positions().to_vec()
 }
 
 fn max_distance(a: &[Vec3], b: &[Vec3]) -> f64 {
@@ -105,10 +114,26 @@ fn filament_integrator_is_second_order_in_time() {
 }
 
 #[test]
-fn implicit_resistance_coupling_is_first_order_in_the_communication_step() {
-    // One beat cycle, from rest.
+fn implicit_resistance_coupling_with_corotated_resistance_is_second_order() {
+    // One beat cycle. Co-rotating R makes the RFT resistance exact at t^{n+1}, so the coupled
+    // scheme is the monolithic BDF2 solve.
     let t_end = 1.0 / 14.0;
-    let orders = study(coupled, t_end, &[50, 100, 200, 400], 12800);
+    let orders = study(coupled(true), t_end, &[100, 200, 400, 800], 25600);
+    for order in &orders {
+        assert!((order - 2.0).abs() < 0.2, "observed order {order}");
+    }
+    let finest = orders[orders.len() - 1];
+    assert!(
+        (finest - 2.0).abs() < 0.1,
+        "observed order {finest} on the finest pair"
+    );
+}
+
+#[test]
+fn implicit_resistance_coupling_with_lagged_resistance_is_first_order() {
+    // Without co-rotation the resistance lags one step behind the tangent: O(dt) force error.
+    let t_end = 1.0 / 14.0;
+    let orders = study(coupled(false), t_end, &[100, 200, 400, 800], 25600);
     for order in orders {
         assert!((order - 1.0).abs() < 0.15, "observed order {order}");
     }
