@@ -453,6 +453,9 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.guard(Call::Get(CALL)) {
             return s;
         }
+        if let Err(e) = self.model.prepare_outputs() {
+            return self.report(CALL, &e);
+        }
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             if let Err(s) = self.lookup(CALL, *vr, "Real") {
                 return s;
@@ -516,6 +519,9 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.guard(Call::Get(CALL)) {
             return s;
         }
+        if let Err(e) = self.model.prepare_outputs() {
+            return self.report(CALL, &e);
+        }
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             if let Err(s) = self.lookup(CALL, *vr, "Integer") {
                 return s;
@@ -561,6 +567,9 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.guard(Call::Get(CALL)) {
             return s;
         }
+        if let Err(e) = self.model.prepare_outputs() {
+            return self.report(CALL, &e);
+        }
         for (vr, value) in vrs.iter().zip(values.iter_mut()) {
             if let Err(s) = self.lookup(CALL, *vr, "Boolean") {
                 return s;
@@ -598,6 +607,9 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.guard(Call::Get(CALL)) {
             return s;
         }
+        if let Err(e) = self.model.prepare_outputs() {
+            return self.report(CALL, &e);
+        }
         values.clear();
         for vr in vrs {
             if let Err(s) = self.lookup(CALL, *vr, "String") {
@@ -632,6 +644,9 @@ impl<M: FmuModel> Instance<M> {
     /// Checks every real output for NaN or infinity: a blown-up model stops with the time and
     /// the variable named.
     fn check_outputs(&mut self, call: &'static str) -> fmi2Status {
+        if let Err(e) = self.model.prepare_outputs() {
+            return self.report(call, &e);
+        }
         let bad = self.variables.iter().enumerate().find(|(vr, v)| {
             v.causality == Causality::Output
                 && matches!(v.kind, VariableType::Real { .. })

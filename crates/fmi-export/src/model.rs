@@ -220,6 +220,13 @@ pub trait FmuModel: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// Advances the model from `time` to `time + step` \[s\] with the inputs as set.
     fn do_step(&mut self, time: f64, step: f64, logger: &Logger) -> Result<StepResult, ModelError>;
 
+    /// Brings outputs up to date with the inputs set since the last call, before any
+    /// `get_*` (models with direct feedthrough compute their outputs here, once per batch of
+    /// reads, rather than in every `get_real`). The default does nothing.
+    fn prepare_outputs(&mut self) -> Result<(), ModelError> {
+        Ok(())
+    }
+
     /// Reads a real variable.
     fn get_real(&self, vr: u32) -> f64;
 
