@@ -1,0 +1,217 @@
+//! The 3D large-deflection total-Lagrangian Timoshenko beam, derived consistently from the
+//! planar element of Appendix A.
+//!
+//! Two nodes, six DOFs each (eq. 5): the position and the spatial spin of the cross-section
+//! triad, updated multiplicatively (`R <- exp(Δφ) R`) so finite rotations are exact. As in
+//! Appendix A the displacement interpolation is C⁰ linear and the strains are evaluated once, at
+//! the midpoint, in the midpoint triad `R_m = R_i exp(ψ/2)` with `ψ = log(R_iᵀ R_j)`:
+//!
+//! * force strains `Γ = R_mᵀ (x_j - x_i)/L₀ - Γ₀` — components `(e, θ_N, θ_B)`: the axial
+//!   strain and the two shear distortions;
+//! * moment strains `K = ψ/L₀ - K₀` — twist and the two curvatures,
+//!
+//! with resultants `N = diag(EA, GA, GA) Γ` and `M = diag(GJ, EI, EI) K` (eq. 6). For motion in
+//! the x-y plane `R_m` is the rotation by `ω`, `Γ = (e, θ, 0)` and `K = (0, 0, κ)`: the planar
+//! strains of Appendix A, so both elements have the same internal force and tangent on in-plane
+//! states (tested). The first variation
+//! `δΓ = R_mᵀ (δx_j - δx_i + (x_j - x_i)~ δφ_m)/L₀`, `δK = J_L⁻¹(ψ) R_iᵀ (δφ_j - δφ_i)/L₀`,
+//! `δφ_m = δφ_i + ½ R_i J_L(ψ/2) J_L⁻¹(ψ) R_iᵀ (δφ_j - δφ_i)` is exact, hence the internal
+//! force `L₀ Bᵀ σ` is exactly the gradient of the strain energy and invariant under rigid motion.
+//! The tangent (eqs. 8-9) is `K_m + K_G` with the material part `K_m = L₀ Bᵀ C B` in closed form
+//! and the geometric part `K_G = ∂(L₀ Bᵀ σ)/∂U |_{σ fixed}` obtained by central differencing of
+//! the exact internal force with the stresses re-evaluated (`K_G = J_fd - K_m`), which keeps the
+//! Newton iteration quadratic down to about 1e-9 relative residual.
+
+use super::planar_beam::BeamRigidities;
+use super::{LocalMatrix, LocalVector};
+use crate::rotation::{exp, left_jacobian, left_jacobian_inv, log, skew};
+use nalgebra::{Matrix3, Rotation3, SMatrix, Vector3};
+
+type Matrix6x12 = SMatrix<f64, 6, 12>;
+
+/// Strains, stresses and the strain-displacement matrix at the midpoint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeamState {
+    /// Force strains `Γ - Γ₀` (axial, shear N, shear B), dimensionless.
+    pub force_strain: Vector3<f64>,
+    /// Moment strains `K - K₀` (twist, curvature N, curvature B), 1/µm.
+    pub moment_strain: Vector3<f64>,
+    /// Material force resultants `(V_T, V_N, V_B)` (pN).
+    pub force: Vector3<f64>,
+    /// Material moment resultants `(M_T, M_N, M_B)` (pN·µm).
+    pub moment: Vector3<f64>,
+    /// Strain-displacement matrix `B` (6 × 12).
+    b: Matrix6x12,
+}
+
+/// The 3D TL Timoshenko beam element.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Beam {
+    /// Node i and node j (frame nodes).
+    pub nodes: [usize; 2],
+    /// Reference length L₀ (µm).
+    pub length: f64,
+    /// Section rigidities.
+    pub rigidities: BeamRigidities,
+    reference_force_strain: Vector3<f64>,
+    reference_moment_strain: Vector3<f64>,
+}
+
+impl Beam {
+    /// Element between two frame nodes in their reference state (internal units). The node
+    /// triads' first axis should be the beam axis (`T` of the Frenet triad, eq. 2).
+    pub fn new(
+        nodes: [usize; 2],
+        x: &[Vector3<f64>],
+        r: &[Rotation3<f64>],
+        rigidities: BeamRigidities,
+    ) -> Self {
+        let length = (x[nodes[1]] - x[nodes[0]]).norm();
+        let mut beam = Beam {
+            nodes,
+            length,
+            rigidities,
+            reference_force_strain: Vector3::zeros(),
+            reference_moment_strain: Vector3::zeros(),
+        };
+        let (g, k) = beam.raw_strains(&x[nodes[0]], &r[nodes[0]], &x[nodes[1]], &r[nodes[1]]);
+        beam.reference_force_strain = g;
+        beam.reference_moment_strain = k;
+        beam
+    }
+
+    fn raw_strains(
+        &self,
+        xi: &Vector3<f64>,
+        ri: &Rotation3<f64>,
+        xj: &Vector3<f64>,
+        rj: &Rotation3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let psi = log(&(ri.inverse() * rj));
+        let rm = ri * exp(&(psi * 0.5));
+        (rm.inverse() * (xj - xi) / self.length, psi / self.length)
+    }
+
+    /// Midpoint strains, resultants and `B` for nodal states `(x_i, R_i, x_j, R_j)`.
+    pub fn state(
+        &self,
+        xi: &Vector3<f64>,
+        ri: &Rotation3<f64>,
+        xj: &Vector3<f64>,
+        rj: &Rotation3<f64>,
+    ) -> BeamState {
+        let l0 = self.length;
+        let psi = log(&(ri.inverse() * rj));
+        let rm = ri * exp(&(psi * 0.5));
+        let d = xj - xi;
+        let force_strain = rm.inverse() * d / l0 - self.reference_force_strain;
+        let moment_strain = psi / l0 - self.reference_moment_strain;
+        let k = &self.rigidities;
+        let force = Vector3::new(
+            k.ea * force_strain.x,
+            k.ga * force_strain.y,
+            k.ga * force_strain.z,
+        );
+        let moment = Vector3::new(
+            k.gj * moment_strain.x,
+            k.ei * moment_strain.y,
+            k.ei * moment_strain.z,
+        );
+        let jinv = left_jacobian_inv(&psi);
+        let rim = ri.matrix();
+        let p = rim * (left_jacobian(&(psi * 0.5)) * jinv) * 0.5 * rim.transpose();
+        let rmt = rm.matrix().transpose() / l0;
+        let dt = skew(&d);
+        let mut b = Matrix6x12::zeros();
+        b.fixed_view_mut::<3, 3>(0, 0).copy_from(&(-rmt));
+        b.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&(rmt * dt * (Matrix3::identity() - p)));
+        b.fixed_view_mut::<3, 3>(0, 6).copy_from(&rmt);
+        b.fixed_view_mut::<3, 3>(0, 9).copy_from(&(rmt * dt * p));
+        let bk = jinv * rim.transpose() / l0;
+        b.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-bk));
+        b.fixed_view_mut::<3, 3>(3, 9).copy_from(&bk);
+        BeamState {
+            force_strain,
+            moment_strain,
+            force,
+            moment,
+            b,
+        }
+    }
+
+    fn force_from(&self, st: &BeamState) -> LocalVector {
+        let mut sigma = nalgebra::SVector::<f64, 6>::zeros();
+        sigma.fixed_rows_mut::<3>(0).copy_from(&st.force);
+        sigma.fixed_rows_mut::<3>(3).copy_from(&st.moment);
+        st.b.transpose() * sigma * self.length
+    }
+
+    /// Material stiffness `K_m = L₀ Bᵀ C B`.
+    pub fn material_stiffness(&self, st: &BeamState) -> LocalMatrix {
+        let k = &self.rigidities;
+        let c =
+            nalgebra::SVector::<f64, 6>::from_column_slice(&[k.ea, k.ga, k.ga, k.gj, k.ei, k.ei]);
+        let cb = Matrix6x12::from_fn(|r, col| c[r] * st.b[(r, col)]);
+        st.b.transpose() * cb * self.length
+    }
+
+    fn local_force(&self, x: &[Vector3<f64>; 2], r: &[Rotation3<f64>; 2]) -> LocalVector {
+        self.force_from(&self.state(&x[0], &r[0], &x[1], &r[1]))
+    }
+
+    /// Internal force, material stiffness and geometric stiffness at nodal states
+    /// `(x_i, R_i, x_j, R_j)`: returns `(f, K_m, K_G)`.
+    pub fn tangent_split(
+        &self,
+        x: [Vector3<f64>; 2],
+        r: [Rotation3<f64>; 2],
+    ) -> (LocalVector, LocalMatrix, LocalMatrix) {
+        let st = self.state(&x[0], &r[0], &x[1], &r[1]);
+        let f = self.force_from(&st);
+        let km = self.material_stiffness(&st);
+        let ht = 1e-6 * self.length;
+        let hr = 1e-6;
+        let mut jac = LocalMatrix::zeros();
+        for col in 0..12 {
+            let node = col / 6;
+            let comp = col % 6;
+            let mut fp = LocalVector::zeros();
+            let mut fm = LocalVector::zeros();
+            for (sign, out) in [(1.0, &mut fp), (-1.0, &mut fm)] {
+                let mut xs = x;
+                let mut rs = r;
+                if comp < 3 {
+                    xs[node][comp] += sign * ht;
+                } else {
+                    let mut w = Vector3::zeros();
+                    w[comp - 3] = sign * hr;
+                    rs[node] = exp(&w) * rs[node];
+                }
+                *out = self.local_force(&xs, &rs);
+            }
+            let h = if comp < 3 { ht } else { hr };
+            jac.set_column(col, &((fp - fm) / (2.0 * h)));
+        }
+        let kg = jac - km;
+        (f, km, kg)
+    }
+
+    /// Internal force and tangent `K_m + K_G` on `[x_i(3), φ_i(3), x_j(3), φ_j(3)]`.
+    pub fn evaluate(
+        &self,
+        x: &[Vector3<f64>],
+        r: &[Rotation3<f64>],
+        tangent: Option<&mut LocalMatrix>,
+    ) -> LocalVector {
+        let [i, j] = self.nodes;
+        match tangent {
+            None => self.local_force(&[x[i], x[j]], &[r[i], r[j]]),
+            Some(k) => {
+                let (f, km, kg) = self.tangent_split([x[i], x[j]], [r[i], r[j]]);
+                *k = km + kg;
+                f
+            }
+        }
+    }
+}

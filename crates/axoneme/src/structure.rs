@@ -1,0 +1,816 @@
+//! The assembled structure: nodes, degrees of freedom, elements, lumped masses, loads, and the
+//! sparse assembly of the internal force and tangent (eq. 17 without the time derivative).
+//!
+//! Nodes are either *frame* nodes (beam nodes: position and cross-section triad, 6 DOFs, eq. 5)
+//! or *point* nodes (membrane and central-sheath nodes: position, 3 DOFs). The public API is SI;
+//! internally everything is stored in the units of [`crate::units`].
+
+use crate::element::beam::Beam;
+use crate::element::dynein::DyneinPair;
+use crate::element::planar_beam::PlanarBeam;
+use crate::element::spring::Spring;
+use crate::element::{Anchor, LocalMatrix, LocalVector};
+use crate::error::{AxonemeError, Result, non_negative, positive};
+use crate::rotation::exp;
+use crate::section::{BeamSection, ShearCorrection};
+use crate::units;
+use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
+use nalgebra::{Matrix3, Rotation3, Vector3};
+
+/// Kind of a node.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NodeKind {
+    /// Position and rotation (6 DOFs): beam nodes.
+    Frame,
+    /// Position only (3 DOFs): membrane and sheath nodes.
+    Point,
+}
+
+/// External action on one node for the coming solve or step, SI.
+///
+/// The applied force is `force - resistance · (v - reference_velocity)`, with `v` the node's
+/// velocity at the *new* time level, so that a fluid force linearised as
+/// `F = Fₙ + R (vₙ - v)` is treated implicitly by the dynamic integrators (`Fₙ` the force
+/// evaluated at velocity `vₙ`). Static solves ignore the resistance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NodalLoad {
+    /// Applied force (N).
+    pub force: Vector3<f64>,
+    /// Applied moment, frame nodes only (N·m).
+    pub moment: Vector3<f64>,
+    /// Linear resistance matrix `R` (N·s/m), symmetric positive semi-definite.
+    pub resistance: Matrix3<f64>,
+    /// Velocity at which `force` was evaluated (m/s).
+    pub reference_velocity: Vector3<f64>,
+}
+
+impl NodalLoad {
+    /// No load.
+    pub fn zero() -> Self {
+        NodalLoad {
+            force: Vector3::zeros(),
+            moment: Vector3::zeros(),
+            resistance: Matrix3::zeros(),
+            reference_velocity: Vector3::zeros(),
+        }
+    }
+
+    /// A pure force (N).
+    pub fn force(force: Vector3<f64>) -> Self {
+        NodalLoad {
+            force,
+            ..Self::zero()
+        }
+    }
+
+    fn to_internal(self) -> Self {
+        NodalLoad {
+            force: self.force / units::FORCE,
+            moment: self.moment / units::MOMENT,
+            resistance: self.resistance / units::RESISTANCE,
+            reference_velocity: self.reference_velocity / units::VELOCITY,
+        }
+    }
+
+    fn is_finite(&self) -> bool {
+        self.force.iter().all(|v| v.is_finite())
+            && self.moment.iter().all(|v| v.is_finite())
+            && self.resistance.iter().all(|v| v.is_finite())
+            && self.reference_velocity.iter().all(|v| v.is_finite())
+    }
+}
+
+/// Drive law of one dynein station, internal units: force
+/// `amplitude · cos(wavenumber · s - ω t + phase) · tributary_length` (eq. 12).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct StationDrive {
+    pub amplitude: f64,
+    pub wavenumber: f64,
+    pub phase: f64,
+}
+
+/// Sparse pattern and cached symbolic LU of the tangent.
+struct SparseSystem {
+    symbolic: SymbolicSparseColMat<usize>,
+    argsort: Argsort<usize>,
+    lu: Option<SymbolicLu<usize>>,
+}
+
+impl std::fmt::Debug for SparseSystem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SparseSystem")
+            .field("nnz", &self.argsort_len())
+            .finish()
+    }
+}
+
+impl SparseSystem {
+    fn argsort_len(&self) -> usize {
+        self.symbolic.compute_nnz()
+    }
+}
+
+/// Results of one assembly, internal units, in DOF space.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct Assembly {
+    /// Internal force `f_int(q)` (pN, pN·µm).
+    pub internal: Vec<f64>,
+    /// External force at the current configuration and velocity (pN, pN·µm).
+    pub external: Vec<f64>,
+    /// Tangent values in pattern order (empty unless requested).
+    pub values: Vec<f64>,
+}
+
+/// An assembled finite element structure (beams, springs, dynein pairs) with its state.
+#[derive(Debug)]
+pub struct Structure {
+    kind: Vec<NodeKind>,
+    pub(crate) x: Vec<Vector3<f64>>,
+    pub(crate) r: Vec<Rotation3<f64>>,
+    pub(crate) x_ref: Vec<Vector3<f64>>,
+    pub(crate) r_ref: Vec<Rotation3<f64>>,
+    pub(crate) vel: Vec<Vector3<f64>>,
+    pub(crate) omega: Vec<Vector3<f64>>,
+    mass: Vec<f64>,
+    inertia: Vec<f64>,
+    fixed: Vec<[bool; 6]>,
+    dof: Vec<[Option<usize>; 6]>,
+    ndof: usize,
+    springs: Vec<Spring>,
+    beams: Vec<Beam>,
+    planar_beams: Vec<PlanarBeam>,
+    dyneins: Vec<DyneinPair>,
+    pub(crate) drive: Vec<StationDrive>,
+    pub(crate) drive_frequency: f64,
+    loads: Vec<NodalLoad>,
+    sparse: Option<SparseSystem>,
+}
+
+impl Default for Structure {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Structure {
+    /// An empty structure.
+    pub fn new() -> Self {
+        Structure {
+            kind: Vec::new(),
+            x: Vec::new(),
+            r: Vec::new(),
+            x_ref: Vec::new(),
+            r_ref: Vec::new(),
+            vel: Vec::new(),
+            omega: Vec::new(),
+            mass: Vec::new(),
+            inertia: Vec::new(),
+            fixed: Vec::new(),
+            dof: Vec::new(),
+            ndof: 0,
+            springs: Vec::new(),
+            beams: Vec::new(),
+            planar_beams: Vec::new(),
+            dyneins: Vec::new(),
+            drive: Vec::new(),
+            drive_frequency: 0.0,
+            loads: Vec::new(),
+            sparse: None,
+        }
+    }
+
+    fn add_node(
+        &mut self,
+        kind: NodeKind,
+        position: Vector3<f64>,
+        rotation: Rotation3<f64>,
+    ) -> Result<usize> {
+        if !position.iter().all(|v| v.is_finite()) {
+            return Err(AxonemeError::InvalidParameter {
+                name: "position",
+                value: f64::NAN,
+                reason: "must be finite",
+            });
+        }
+        let p = position / units::LENGTH;
+        self.kind.push(kind);
+        self.x.push(p);
+        self.x_ref.push(p);
+        self.r.push(rotation);
+        self.r_ref.push(rotation);
+        self.vel.push(Vector3::zeros());
+        self.omega.push(Vector3::zeros());
+        self.mass.push(0.0);
+        self.inertia.push(0.0);
+        let mut fixed = [false; 6];
+        if kind == NodeKind::Point {
+            fixed[3..].fill(true);
+        }
+        self.fixed.push(fixed);
+        self.loads.push(NodalLoad::zero());
+        self.invalidate();
+        Ok(self.kind.len() - 1)
+    }
+
+    /// Add a frame node at `position` (m) with cross-section triad `rotation` (columns: the
+    /// section's tangent, normal, binormal in space). Returns its index.
+    pub fn add_frame_node(
+        &mut self,
+        position: Vector3<f64>,
+        rotation: Rotation3<f64>,
+    ) -> Result<usize> {
+        self.add_node(NodeKind::Frame, position, rotation)
+    }
+
+    /// Add a point node at `position` (m). Returns its index.
+    pub fn add_point_node(&mut self, position: Vector3<f64>) -> Result<usize> {
+        self.add_node(NodeKind::Point, position, Rotation3::identity())
+    }
+
+    fn check_node(&self, node: usize) -> Result<()> {
+        if node < self.kind.len() {
+            Ok(())
+        } else {
+            Err(AxonemeError::IndexOutOfRange {
+                what: "node",
+                index: node,
+                count: self.kind.len(),
+            })
+        }
+    }
+
+    /// Clamp a node: all its DOFs fixed at their current values.
+    pub fn clamp(&mut self, node: usize) -> Result<()> {
+        self.check_node(node)?;
+        self.fixed[node] = [true; 6];
+        self.invalidate();
+        Ok(())
+    }
+
+    /// Fix individual DOFs of a node: `mask[c]` for `x, y, z, φx, φy, φz`.
+    pub fn fix_dofs(&mut self, node: usize, mask: [bool; 6]) -> Result<()> {
+        self.check_node(node)?;
+        for (f, m) in self.fixed[node].iter_mut().zip(mask) {
+            *f |= m;
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    /// Set a node's lumped mass (kg) and isotropic rotational inertia (kg·m², frame nodes).
+    pub fn set_mass(&mut self, node: usize, mass: f64, rotational_inertia: f64) -> Result<()> {
+        self.check_node(node)?;
+        non_negative("mass", mass)?;
+        non_negative("rotational_inertia", rotational_inertia)?;
+        self.mass[node] = mass / units::MASS;
+        self.inertia[node] = rotational_inertia / units::ROTATIONAL_INERTIA;
+        Ok(())
+    }
+
+    /// Add a spring of stiffness `k` (N/m) between two anchors, stress free in the current
+    /// configuration. Returns its index.
+    pub fn add_spring(&mut self, a: Anchor, b: Anchor, k: f64) -> Result<usize> {
+        non_negative("spring_stiffness", k)?;
+        for n in a.nodes.iter().chain(b.nodes.iter()) {
+            self.check_node(*n)?;
+        }
+        let mut s = Spring {
+            a,
+            b,
+            stiffness: k / units::STIFFNESS,
+            rest_length: 0.0,
+        };
+        s.rest_length = s.chord(&self.x).norm();
+        self.springs.push(s);
+        self.invalidate();
+        Ok(self.springs.len() - 1)
+    }
+
+    fn check_beam_nodes(&self, i: usize, j: usize) -> Result<f64> {
+        self.check_node(i)?;
+        self.check_node(j)?;
+        if self.kind[i] != NodeKind::Frame || self.kind[j] != NodeKind::Frame {
+            return Err(AxonemeError::InvalidParameter {
+                name: "beam node",
+                value: f64::NAN,
+                reason: "beam elements need frame nodes",
+            });
+        }
+        let l = (self.x[j] - self.x[i]).norm() * units::LENGTH;
+        positive("beam length", l)
+    }
+
+    /// Add a 3D TL Timoshenko beam between frame nodes `i` and `j`. Returns its index.
+    pub fn add_beam(
+        &mut self,
+        i: usize,
+        j: usize,
+        section: &BeamSection,
+        correction: ShearCorrection,
+    ) -> Result<usize> {
+        section.validate()?;
+        let l = self.check_beam_nodes(i, j)?;
+        let b = Beam::new([i, j], &self.x, &self.r, section.rigidities(l, correction));
+        self.beams.push(b);
+        self.invalidate();
+        Ok(self.beams.len() - 1)
+    }
+
+    /// Add a planar (Appendix A) beam in the x-y plane between frame nodes `i` and `j`; it uses
+    /// their x, y and z-rotation DOFs only. Returns its index.
+    pub fn add_planar_beam(
+        &mut self,
+        i: usize,
+        j: usize,
+        section: &BeamSection,
+        correction: ShearCorrection,
+    ) -> Result<usize> {
+        section.validate()?;
+        let l = self.check_beam_nodes(i, j)?;
+        let b = PlanarBeam::new([i, j], &self.x, &self.r, section.rigidities(l, correction));
+        self.planar_beams.push(b);
+        self.invalidate();
+        Ok(self.planar_beams.len() - 1)
+    }
+
+    pub(crate) fn add_dynein(&mut self, pair: DyneinPair) -> usize {
+        self.dyneins.push(pair);
+        self.drive.push(StationDrive {
+            amplitude: 0.0,
+            wavenumber: 0.0,
+            phase: 0.0,
+        });
+        self.invalidate();
+        self.dyneins.len() - 1
+    }
+
+    pub(crate) fn dyneins(&self) -> &[DyneinPair] {
+        &self.dyneins
+    }
+
+    /// Set the load on one node for the next solves/steps (SI; see [`NodalLoad`]).
+    pub fn set_load(&mut self, node: usize, load: NodalLoad) -> Result<()> {
+        self.check_node(node)?;
+        if !load.is_finite() {
+            return Err(AxonemeError::InvalidParameter {
+                name: "load",
+                value: f64::NAN,
+                reason: "must be finite",
+            });
+        }
+        self.loads[node] = load.to_internal();
+        Ok(())
+    }
+
+    /// Remove all loads.
+    pub fn clear_loads(&mut self) {
+        self.loads.fill(NodalLoad::zero());
+    }
+
+    fn invalidate(&mut self) {
+        self.sparse = None;
+        self.ndof = 0;
+        self.dof.clear();
+    }
+
+    /// Number of nodes.
+    pub fn node_count(&self) -> usize {
+        self.kind.len()
+    }
+
+    /// Number of free degrees of freedom.
+    pub fn dof_count(&mut self) -> usize {
+        self.ensure_dofs();
+        self.ndof
+    }
+
+    /// Node position (m).
+    pub fn position(&self, node: usize) -> Vector3<f64> {
+        self.x[node] * units::LENGTH
+    }
+
+    /// Node reference position (m).
+    pub fn reference_position(&self, node: usize) -> Vector3<f64> {
+        self.x_ref[node] * units::LENGTH
+    }
+
+    /// Node triad.
+    pub fn rotation(&self, node: usize) -> Rotation3<f64> {
+        self.r[node]
+    }
+
+    /// Node velocity (m/s).
+    pub fn velocity(&self, node: usize) -> Vector3<f64> {
+        self.vel[node] * units::VELOCITY
+    }
+
+    /// Node angular velocity (rad/s).
+    pub fn angular_velocity(&self, node: usize) -> Vector3<f64> {
+        self.omega[node] * units::ANGULAR_VELOCITY
+    }
+
+    /// Overwrite a node's configuration (m, triad) — e.g. to impose a rigid motion in a test.
+    pub fn set_configuration(
+        &mut self,
+        node: usize,
+        position: Vector3<f64>,
+        rotation: Rotation3<f64>,
+    ) -> Result<()> {
+        self.check_node(node)?;
+        self.x[node] = position / units::LENGTH;
+        self.r[node] = rotation;
+        Ok(())
+    }
+
+    /// The springs (internal units).
+    pub fn springs(&self) -> &[Spring] {
+        &self.springs
+    }
+
+    /// Tension of spring `i` (N).
+    pub fn spring_tension(&self, i: usize) -> f64 {
+        self.springs[i].tension(&self.x) * units::FORCE
+    }
+
+    /// The 3D beams (internal units).
+    pub fn beams(&self) -> &[Beam] {
+        &self.beams
+    }
+
+    /// The planar beams (internal units).
+    pub fn planar_beams(&self) -> &[PlanarBeam] {
+        &self.planar_beams
+    }
+
+    /// Strain energy of beams and springs (J).
+    pub fn strain_energy(&self) -> f64 {
+        let mut e = 0.0;
+        for s in &self.springs {
+            let d = s.chord(&self.x).norm() - s.rest_length;
+            e += 0.5 * s.stiffness * d * d;
+        }
+        for b in &self.beams {
+            let [i, j] = b.nodes;
+            let st = b.state(&self.x[i], &self.r[i], &self.x[j], &self.r[j]);
+            e += 0.5
+                * b.length
+                * (st.force.dot(&st.force_strain) + st.moment.dot(&st.moment_strain));
+        }
+        for b in &self.planar_beams {
+            let st = b.strains(&self.x, &self.r);
+            let [n, v, m] = b.resultants(&st);
+            e += 0.5 * b.length * (n * st.axial + v * st.shear + m * st.curvature);
+        }
+        e * units::FORCE * units::LENGTH
+    }
+
+    pub(crate) fn ensure_dofs(&mut self) {
+        if !self.dof.is_empty() || self.kind.is_empty() {
+            return;
+        }
+        let mut n = 0;
+        for f in &self.fixed {
+            let mut d = [None; 6];
+            for c in 0..6 {
+                if !f[c] {
+                    d[c] = Some(n);
+                    n += 1;
+                }
+            }
+            self.dof.push(d);
+        }
+        self.ndof = n;
+    }
+
+    pub(crate) fn dof_table(&self) -> &[[Option<usize>; 6]] {
+        &self.dof
+    }
+
+    /// Global DOFs of an element's 12 local slots.
+    fn slots_translational(&self, nodes: [usize; 4]) -> [Option<usize>; 12] {
+        let mut s = [None; 12];
+        for (p, n) in nodes.iter().enumerate() {
+            for c in 0..3 {
+                s[3 * p + c] = self.dof[*n][c];
+            }
+        }
+        s
+    }
+
+    fn slots_frame(&self, nodes: [usize; 2]) -> [Option<usize>; 12] {
+        let mut s = [None; 12];
+        for (p, n) in nodes.iter().enumerate() {
+            for c in 0..6 {
+                s[6 * p + c] = self.dof[*n][c];
+            }
+        }
+        s
+    }
+
+    /// Visit every element with its global slots (the order defines the sparse pattern).
+    fn for_each_element(
+        &self,
+        t: f64,
+        tangent: bool,
+        mut visit: impl FnMut(&[Option<usize>; 12], &LocalVector, Option<&LocalMatrix>),
+    ) {
+        let mut k = LocalMatrix::zeros();
+        for s in &self.springs {
+            let f = s.evaluate(&self.x, tangent.then_some(&mut k));
+            visit(
+                &self.slots_translational(s.nodes()),
+                &f,
+                tangent.then_some(&k),
+            );
+        }
+        for b in &self.beams {
+            let f = b.evaluate(&self.x, &self.r, tangent.then_some(&mut k));
+            visit(&self.slots_frame(b.nodes), &f, tangent.then_some(&k));
+        }
+        for b in &self.planar_beams {
+            k.fill(0.0);
+            let f = b.evaluate(&self.x, &self.r, tangent.then_some(&mut k));
+            visit(&self.slots_frame(b.nodes), &f, tangent.then_some(&k));
+        }
+        for (d, drive) in self.dyneins.iter().zip(&self.drive) {
+            let force = self.dynein_force(d, drive, t);
+            let f = d.evaluate(&self.x, force, tangent.then_some(&mut k));
+            visit(
+                &self.slots_translational(d.nodes()),
+                &f,
+                tangent.then_some(&k),
+            );
+        }
+    }
+
+    /// Dynein station force at time `t` (internal units).
+    pub(crate) fn dynein_force(&self, d: &DyneinPair, drive: &StationDrive, t: f64) -> f64 {
+        drive.amplitude
+            * (drive.wavenumber * d.arc_length - self.drive_frequency * t + drive.phase).cos()
+            * d.tributary_length
+    }
+
+    fn build_sparse(&mut self) -> Result<()> {
+        self.ensure_dofs();
+        let mut idx: Vec<Pair<usize, usize>> = Vec::new();
+        self.for_each_element(0.0, false, |slots, _, _| {
+            for r in slots.iter().flatten() {
+                for c in slots.iter().flatten() {
+                    idx.push(Pair::new(*r, *c));
+                }
+            }
+        });
+        for d in &self.dof {
+            for blk in [0..3, 3..6] {
+                for r in d[blk.clone()].iter().flatten() {
+                    for c in d[blk.clone()].iter().flatten() {
+                        idx.push(Pair::new(*r, *c));
+                    }
+                }
+            }
+        }
+        let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(
+            self.ndof, self.ndof, &idx,
+        )
+        .map_err(|e| AxonemeError::SingularTangent {
+            time: 0.0,
+            reason: format!("{e:?}"),
+        })?;
+        self.sparse = Some(SparseSystem {
+            symbolic,
+            argsort,
+            lu: None,
+        });
+        Ok(())
+    }
+
+    /// Assemble internal and external forces (and the tangent
+    /// `K + c_mass M + c_res R` when `tangent`) at time `t` (internal units).
+    pub(crate) fn assemble(
+        &mut self,
+        t: f64,
+        tangent: bool,
+        c_mass: f64,
+        c_res: f64,
+        out: &mut Assembly,
+    ) -> Result<()> {
+        self.ensure_dofs();
+        if tangent && self.sparse.is_none() {
+            self.build_sparse()?;
+        }
+        let n = self.ndof;
+        out.internal.clear();
+        out.internal.resize(n, 0.0);
+        out.external.clear();
+        out.external.resize(n, 0.0);
+        out.values.clear();
+        {
+            let internal = &mut out.internal;
+            let values = &mut out.values;
+            self.for_each_element(t, tangent, |slots, f, k| {
+                for (a, ga) in slots.iter().enumerate() {
+                    if let Some(ga) = ga {
+                        internal[*ga] += f[a];
+                    }
+                }
+                if let Some(k) = k {
+                    for (a, ga) in slots.iter().enumerate() {
+                        if ga.is_some() {
+                            for (b, gb) in slots.iter().enumerate() {
+                                if gb.is_some() {
+                                    values.push(k[(a, b)]);
+                                }
+                            }
+                        }
+                    }
+                }
+            });
+        }
+        for (node, d) in self.dof.iter().enumerate() {
+            let load = &self.loads[node];
+            let drag = load.resistance * (self.vel[node] - load.reference_velocity);
+            for c in 0..3 {
+                if let Some(g) = d[c] {
+                    out.external[g] += load.force[c] - drag[c];
+                }
+                if let Some(g) = d[c + 3] {
+                    out.external[g] += load.moment[c];
+                }
+            }
+            if tangent {
+                for (blk, base) in [(0..3, 0), (3..6, 3)] {
+                    for r in blk.clone() {
+                        if d[r].is_none() {
+                            continue;
+                        }
+                        for c in blk.clone() {
+                            if d[c].is_none() {
+                                continue;
+                            }
+                            let mut v = 0.0;
+                            if base == 0 {
+                                v += c_res * load.resistance[(r, c)];
+                                if r == c {
+                                    v += c_mass * self.mass[node];
+                                }
+                            } else if r == c {
+                                v += c_mass * self.inertia[node];
+                            }
+                            out.values.push(v);
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Solve `J δ = rhs` in place, `J` given by `values` in pattern order.
+    pub(crate) fn solve(&mut self, values: &[f64], rhs: &mut [f64], time: f64) -> Result<()> {
+        let sys = self.sparse.as_mut().ok_or(AxonemeError::SingularTangent {
+            time,
+            reason: "tangent not assembled".into(),
+        })?;
+        let singular = |e: String| AxonemeError::SingularTangent { time, reason: e };
+        let mat = SparseColMat::new_from_argsort(sys.symbolic.clone(), &sys.argsort, values)
+            .map_err(|e| singular(format!("{e:?}")))?;
+        if sys.lu.is_none() {
+            sys.lu =
+                Some(SymbolicLu::try_new(mat.symbolic()).map_err(|e| singular(format!("{e:?}")))?);
+        }
+        let sym = sys
+            .lu
+            .clone()
+            .ok_or_else(|| singular("no symbolic LU".into()))?;
+        let lu =
+            Lu::try_new_with_symbolic(sym, mat.as_ref()).map_err(|e| singular(format!("{e:?}")))?;
+        let n = rhs.len();
+        let mut b = faer::MatMut::from_column_major_slice_mut(rhs, n, 1);
+        use faer::linalg::solvers::SolveCore;
+        lu.solve_in_place_with_conj(faer::Conj::No, b.as_mut());
+        if rhs.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(singular("non-finite solution".into()))
+        }
+    }
+
+    /// Add a DOF-space increment: translations added, rotations `R <- exp(δφ) R`.
+    pub(crate) fn apply_increment(&mut self, delta: &[f64]) {
+        for (node, d) in self.dof.iter().enumerate() {
+            let mut w = Vector3::zeros();
+            for c in 0..3 {
+                if let Some(g) = d[c] {
+                    self.x[node][c] += delta[g];
+                }
+                if let Some(g) = d[c + 3] {
+                    w[c] = delta[g];
+                }
+            }
+            if self.kind[node] == NodeKind::Frame && w != Vector3::zeros() {
+                self.r[node] = exp(&w) * self.r[node];
+            }
+        }
+    }
+
+    /// Velocities (translational, angular) gathered in DOF space (internal units).
+    pub(crate) fn gather_velocity(&self) -> Vec<f64> {
+        let mut v = vec![0.0; self.ndof];
+        for (node, d) in self.dof.iter().enumerate() {
+            for c in 0..3 {
+                if let Some(g) = d[c] {
+                    v[g] = self.vel[node][c];
+                }
+                if let Some(g) = d[c + 3] {
+                    v[g] = self.omega[node][c];
+                }
+            }
+        }
+        v
+    }
+
+    /// Scatter DOF-space velocities to the nodes (fixed DOFs get zero).
+    pub(crate) fn scatter_velocity(&mut self, v: &[f64]) {
+        for (node, d) in self.dof.iter().enumerate() {
+            for c in 0..3 {
+                self.vel[node][c] = d[c].map_or(0.0, |g| v[g]);
+                self.omega[node][c] = d[c + 3].map_or(0.0, |g| v[g]);
+            }
+        }
+    }
+
+    /// Lumped mass per DOF (internal units).
+    pub(crate) fn dof_mass(&self) -> Vec<f64> {
+        let mut m = vec![0.0; self.ndof];
+        for (node, d) in self.dof.iter().enumerate() {
+            for c in 0..3 {
+                if let Some(g) = d[c] {
+                    m[g] = self.mass[node];
+                }
+                if let Some(g) = d[c + 3] {
+                    m[g] = self.inertia[node];
+                }
+            }
+        }
+        m
+    }
+
+    /// Whether DOF `g` is rotational.
+    pub(crate) fn rotational_mask(&self) -> Vec<bool> {
+        let mut m = vec![false; self.ndof];
+        for d in &self.dof {
+            for g in d[3..].iter().flatten() {
+                m[*g] = true;
+            }
+        }
+        m
+    }
+
+    /// Snapshot of the configuration (positions, rotations).
+    pub(crate) fn configuration(&self) -> (Vec<Vector3<f64>>, Vec<Rotation3<f64>>) {
+        (self.x.clone(), self.r.clone())
+    }
+
+    /// Restore a configuration snapshot.
+    pub(crate) fn restore(&mut self, cfg: &(Vec<Vector3<f64>>, Vec<Rotation3<f64>>)) {
+        self.x.clone_from(&cfg.0);
+        self.r.clone_from(&cfg.1);
+    }
+
+    /// DOF-space difference `q - q_base`: translations subtracted, rotations `log(R R_baseᵀ)`.
+    pub(crate) fn difference(&self, base: &(Vec<Vector3<f64>>, Vec<Rotation3<f64>>)) -> Vec<f64> {
+        let mut out = vec![0.0; self.ndof];
+        for (node, d) in self.dof.iter().enumerate() {
+            let dx = self.x[node] - base.0[node];
+            let dphi = if self.kind[node] == NodeKind::Frame {
+                crate::rotation::log(&(self.r[node] * base.1[node].inverse()))
+            } else {
+                Vector3::zeros()
+            };
+            for c in 0..3 {
+                if let Some(g) = d[c] {
+                    out[g] = dx[c];
+                }
+                if let Some(g) = d[c + 3] {
+                    out[g] = dphi[c];
+                }
+            }
+        }
+        out
+    }
+
+    /// Largest force and moment entries of a DOF-space residual, SI (N, N·m).
+    pub(crate) fn residual_norms(&self, r: &[f64], rot: &[bool]) -> (f64, f64) {
+        let mut f: f64 = 0.0;
+        let mut m: f64 = 0.0;
+        for (v, is_rot) in r.iter().zip(rot) {
+            if *is_rot {
+                m = m.max(v.abs());
+            } else {
+                f = f.max(v.abs());
+            }
+        }
+        (f * units::FORCE, m * units::MOMENT)
+    }
+}
