@@ -272,7 +272,7 @@ impl AslModel {
             })
             .collect();
         let plane = grid.ny() * grid.nz();
-        Ok(Self {
+        let mut model = Self {
             velocity: VectorField::zeros(&grid),
             velocity_old: VectorField::zeros(&grid),
             gauge: VectorField::zeros(&grid),
@@ -292,7 +292,9 @@ impl AslModel {
             iteration: 0,
             params,
             grid,
-        })
+        };
+        model.reset_boundary_gauge();
+        Ok(model)
     }
 
     /// Parameters.
@@ -346,14 +348,20 @@ impl AslModel {
         for f in [&mut self.phi, &mut self.phi_old, &mut self.lap_phi] {
             f.fill(0.0);
         }
-        for g in self
-            .bottom_gauge
-            .iter_mut()
-            .chain(self.lid_gauge.iter_mut())
-        {
-            g.fill(0.0);
-        }
+        self.reset_boundary_gauge();
         self.history = false;
+    }
+
+    /// Gauge boundary values for $\phi = 0$: the wall velocities themselves.
+    fn reset_boundary_gauge(&mut self) {
+        let lid = match self.params.top {
+            TopBoundary::Lid { velocity } => velocity,
+            TopBoundary::AirShear { .. } => [0.0; 2],
+        };
+        for c in 0..2 {
+            self.bottom_gauge[c].fill(0.0);
+            self.lid_gauge[c].fill(lid[c]);
+        }
     }
 
     /// Sets the clock (for initial conditions given at t != 0).
