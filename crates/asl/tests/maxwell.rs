@@ -1,0 +1,153 @@
+//! Upper-convected Maxwell stress: start-up of uniform shear and small-amplitude oscillatory
+//! shear against closed forms, and LeVeque wave-propagation advection of a smooth profile.
+
+mod common;
+
+use common::orders;
+use metachron_asl::{
+    CartesianGrid, GridParameters, Limiter, MaxwellParameters, VectorField, ViscoelasticStress,
+};
+use std::f64::consts::PI;
+
+fn mucus_grid(ny: usize, length_y: f64) -> CartesianGrid {
+    CartesianGrid::new(&GridParameters {
+        pcl_cells: 0,
+        mucus_cells: 4,
+        ny,
+        nz: 2,
+        length_y,
+        length_z: 2e-6,
+        ..GridParameters::default()
+    })
+    .unwrap()
+}
+
+/// Simple shear $v_y = \dot\gamma x$ on the staggered grid.
+fn shear(g: &CartesianGrid, rate: f64, v: &mut VectorField) {
+    v.y.fill_with(|i, _, _| rate * g.x_centre(i));
+}
+
+#[test]
+fn startup_of_uniform_shear_matches_closed_form() {
+    let m = MaxwellParameters::default(); // lambda = 3 s, mu_p = 1e-3 Pa s (Section 3.1.6)
+    let (lambda, mu_p) = (m.relaxation_time, m.polymer_viscosity);
+    let rate = 1.0; // 1/s: Weissenberg number 3, strongly non-linear normal stress
+    let t_end = 2.0 * lambda;
+    let g = mucus_grid(2, 2e-6);
+    let mut v = VectorField::zeros(&g);
+    shear(&g, rate, &mut v);
+    let mut shear_err = Vec::new();
+    let mut n1_err = Vec::new();
+    for steps in [25usize, 50, 100, 200] {
+        let mut s = ViscoelasticStress::new(&g, m, Limiter::MonotonizedCentral, None).unwrap();
+        let dt = t_end / steps as f64;
+        for n in 0..steps {
+            s.advance(&g, &v, dt, (n + 1) as f64 * dt).unwrap();
+        }
+        let x = (-t_end / lambda).exp();
+        let txy = mu_p * rate * (1.0 - x);
+        let n1 = 2.0 * mu_p * lambda * rate * rate * (1.0 - (1.0 + t_end / lambda) * x);
+        let mut es: f64 = 0.0;
+        let mut en: f64 = 0.0;
+        for i in 0..g.nx() {
+            let t = s.at(i, 1, 0);
+            es = es.max((t[1] - txy).abs() / txy);
+            en = en.max((t[3] - t[0] - n1).abs() / n1);
+        }
+        shear_err.push(es);
+        n1_err.push(en);
+    }
+    let p = orders(&n1_err);
+    println!("shear stress rel. errors {shear_err:?}; N1 rel. errors {n1_err:?}, orders {p:?}");
+    // The shear stress obeys a linear relaxation that the split step integrates exactly.
+    for e in &shear_err {
+        assert!(*e < 1e-13, "shear stress error {e:e}");
+    }
+    assert!(n1_err[3] < 1e-4, "N1 error {:e}", n1_err[3]);
+    for q in p {
+        assert!((1.9..2.1).contains(&q), "observed order of N1 {q}");
+    }
+}
+
+#[test]
+fn oscillatory_shear_gives_maxwell_moduli() {
+    let m = MaxwellParameters {
+        relaxation_time: 0.5,
+        polymer_viscosity: 1e-3,
+    };
+    let (lambda, mu_p) = (m.relaxation_time, m.polymer_viscosity);
+    let omega = 2.0 * PI; // lambda * omega = pi: between the viscous and elastic limits
+    let period = 2.0 * PI / omega;
+    let gamma0 = 1e-3;
+    let storage = mu_p * lambda * omega * omega / (1.0 + (lambda * omega).powi(2));
+    let loss = mu_p * omega / (1.0 + (lambda * omega).powi(2));
+    let g = mucus_grid(2, 2e-6);
+    let mut v = VectorField::zeros(&g);
+    let mut errs = Vec::new();
+    for per_period in [25usize, 50, 100] {
+        let mut s = ViscoelasticStress::new(&g, m, Limiter::MonotonizedCentral, None).unwrap();
+        let dt = period / per_period as f64;
+        let settle = 40 * per_period; // 40 periods = 80 relaxation times
+        let (mut gs, mut gl) = (0.0, 0.0);
+        for n in 0..settle + per_period {
+            let t_mid = (n as f64 + 0.5) * dt;
+            shear(&g, gamma0 * omega * (omega * t_mid).cos(), &mut v);
+            let t = (n + 1) as f64 * dt;
+            s.advance(&g, &v, dt, t).unwrap();
+            if n >= settle {
+                // strain gamma0 sin(wt): tau_xy = gamma0 (G' sin wt + G'' cos wt)
+                let txy = s.at(1, 0, 0)[1];
+                gs += 2.0 / (gamma0 * per_period as f64) * txy * (omega * t).sin();
+                gl += 2.0 / (gamma0 * per_period as f64) * txy * (omega * t).cos();
+            }
+        }
+        errs.push(((gs - storage) / storage).abs().max(((gl - loss) / loss).abs()));
+        println!("G' {gs:e} (exact {storage:e}), G'' {gl:e} (exact {loss:e})");
+    }
+    let p = orders(&errs);
+    println!("relative modulus errors {errs:?}, orders {p:?}");
+    assert!(errs[2] < 1e-3, "modulus error {:e}", errs[2]);
+    for q in p {
+        assert!((1.9..2.2).contains(&q), "observed order {q}");
+    }
+}
+
+#[test]
+fn wave_propagation_advects_a_smooth_stress_at_high_resolution() {
+    // tau_yy = sin(2 pi y / L) advected once around the periodic y-direction by a uniform v_y,
+    // relaxing as exp(-t / lambda).
+    let m = MaxwellParameters::default();
+    let length = 64e-6;
+    let speed = 1e-4;
+    let t_end = length / speed;
+    let mut errors = Vec::new();
+    for ny in [32usize, 64, 128] {
+        let g = mucus_grid(ny, length);
+        let mut v = VectorField::zeros(&g);
+        v.y.fill(speed);
+        let mut s = ViscoelasticStress::new(&g, m, Limiter::MonotonizedCentral, None).unwrap();
+        s.stress_mut().components[3].fill_with(|_, j, _| {
+            (2.0 * PI * (j as f64 + 0.5) / ny as f64).sin() + 2.0
+        });
+        let steps = 2 * ny; // Courant number 0.5
+        let dt = t_end / steps as f64;
+        for n in 0..steps {
+            s.advance(&g, &v, dt, (n + 1) as f64 * dt).unwrap();
+        }
+        let decay = (-t_end / m.relaxation_time).exp();
+        let err: f64 = (0..ny)
+            .map(|j| {
+                let exact = ((2.0 * PI * (j as f64 + 0.5) / ny as f64).sin() + 2.0) * decay;
+                (s.at(1, j, 0)[3] - exact).abs()
+            })
+            .sum::<f64>()
+            / ny as f64;
+        errors.push(err);
+    }
+    let p = orders(&errors);
+    println!("L1 errors {errors:?}, orders {p:?}");
+    assert!(errors[2] < 2e-3, "L1 error {:e}", errors[2]);
+    for q in p {
+        assert!(q > 1.6, "observed order {q}");
+    }
+}
