@@ -1014,3 +1014,383 @@ impl CouplingAlgorithm for Aitken {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! The algorithms on in-process slaves: an exact mass-spring oscillator with a held force
+    //! input and a memoryless damper `F = -c v` with direct feedthrough.
+    use super::*;
+    use crate::scenario::{Connection, StartValue};
+    use crate::slave::{SlaveDescription, VariableInfo};
+
+    fn var(name: &str, vr: u32, causality: Causality) -> VariableInfo {
+        VariableInfo {
+            name: name.to_owned(),
+            value_reference: vr,
+            causality,
+            variable_type: VariableType::Real,
+            start: None,
+            unit: None,
+        }
+    }
+
+    /// m x'' = -k x + F, integrated exactly with F held; discards steps longer than
+    /// `max_step`; outputs NaN from `nan_after` on.
+    #[derive(Debug)]
+    struct Oscillator {
+        d: SlaveDescription,
+        p: [f64; 6], // m, k, x, v, F, (unused)
+        saved: Option<[f64; 6]>,
+        max_step: f64,
+        nan_after: f64,
+        t: f64,
+    }
+
+    impl Oscillator {
+        fn new(x0: f64, v0: f64) -> Self {
+            Oscillator {
+                d: SlaveDescription {
+                    model_name: "MockOscillator".into(),
+                    variables: vec![
+                        var("m", 0, Causality::Parameter),
+                        var("k", 1, Causality::Parameter),
+                        var("x", 2, Causality::Output),
+                        var("v", 3, Causality::Output),
+                        var("F", 4, Causality::Input),
+                    ],
+                    feedthrough: vec![(2, vec![]), (3, vec![])],
+                    can_get_and_set_state: true,
+                },
+                p: [1.0, 4.0, x0, v0, 0.0, 0.0],
+                saved: None,
+                max_step: f64::INFINITY,
+                nan_after: f64::INFINITY,
+                t: 0.0,
+            }
+        }
+    }
+
+    impl Slave for Oscillator {
+        fn description(&self) -> &SlaveDescription {
+            &self.d
+        }
+        fn setup(&mut self, start: f64, _stop: f64) -> Result<(), SlaveError> {
+            self.t = start;
+            Ok(())
+        }
+        fn exit_initialization(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), SlaveError> {
+            for (vr, v) in vrs.iter().zip(values) {
+                self.p[*vr as usize] = *v;
+            }
+            Ok(())
+        }
+        fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), SlaveError> {
+            for (vr, v) in vrs.iter().zip(values) {
+                *v = if self.t > self.nan_after {
+                    f64::NAN
+                } else {
+                    self.p[*vr as usize]
+                };
+            }
+            Ok(())
+        }
+        fn set_integer(&mut self, _: &[u32], _: &[i32]) -> Result<(), SlaveError> {
+            Err(SlaveError::Unsupported("set_integer"))
+        }
+        fn set_boolean(&mut self, _: &[u32], _: &[bool]) -> Result<(), SlaveError> {
+            Err(SlaveError::Unsupported("set_boolean"))
+        }
+        fn set_string(&mut self, _: &[u32], _: &[&str]) -> Result<(), SlaveError> {
+            Err(SlaveError::Unsupported("set_string"))
+        }
+        fn do_step(&mut self, _t: f64, h: f64, _: bool) -> Result<StepOutcome, SlaveError> {
+            if h > self.max_step {
+                return Ok(StepOutcome::Discarded {
+                    last_successful_time: Some(self.t),
+                });
+            }
+            let [m, k, x, v, f, _] = self.p;
+            let w = (k / m).sqrt();
+            let (s, c) = (w * h).sin_cos();
+            let xe = f / k;
+            self.p[2] = xe + (x - xe) * c + v / w * s;
+            self.p[3] = -(x - xe) * w * s + v * c;
+            self.t += h;
+            Ok(StepOutcome::Complete)
+        }
+        fn save_state(&mut self) -> Result<(), SlaveError> {
+            self.p[5] = self.t;
+            self.saved = Some(self.p);
+            Ok(())
+        }
+        fn restore_state(&mut self) -> Result<(), SlaveError> {
+            let saved = self
+                .saved
+                .ok_or(SlaveError::Unsupported("restore without save"))?;
+            self.p = saved;
+            self.t = saved[5];
+            Ok(())
+        }
+        fn terminate(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+    }
+
+    /// F = -c v, direct feedthrough.
+    #[derive(Debug)]
+    struct Damper {
+        d: SlaveDescription,
+        c: f64,
+        v: f64,
+    }
+
+    impl Damper {
+        fn new(c: f64) -> Self {
+            Damper {
+                d: SlaveDescription {
+                    model_name: "MockDamper".into(),
+                    variables: vec![
+                        var("v", 0, Causality::Input),
+                        var("F", 1, Causality::Output),
+                    ],
+                    feedthrough: vec![(1, vec![0])],
+                    can_get_and_set_state: true,
+                },
+                c,
+                v: 0.0,
+            }
+        }
+    }
+
+    impl Slave for Damper {
+        fn description(&self) -> &SlaveDescription {
+            &self.d
+        }
+        fn setup(&mut self, _: f64, _: f64) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn exit_initialization(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), SlaveError> {
+            for (vr, v) in vrs.iter().zip(values) {
+                assert_eq!(*vr, 0);
+                self.v = *v;
+            }
+            Ok(())
+        }
+        fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), SlaveError> {
+            for (vr, v) in vrs.iter().zip(values) {
+                *v = if *vr == 1 { -self.c * self.v } else { self.v };
+            }
+            Ok(())
+        }
+        fn set_integer(&mut self, _: &[u32], _: &[i32]) -> Result<(), SlaveError> {
+            Err(SlaveError::Unsupported("set_integer"))
+        }
+        fn set_boolean(&mut self, _: &[u32], _: &[bool]) -> Result<(), SlaveError> {
+            Err(SlaveError::Unsupported("set_boolean"))
+        }
+        fn set_string(&mut self, _: &[u32], _: &[&str]) -> Result<(), SlaveError> {
+            Err(SlaveError::Unsupported("set_string"))
+        }
+        fn do_step(&mut self, _: f64, _: f64, _: bool) -> Result<StepOutcome, SlaveError> {
+            Ok(StepOutcome::Complete)
+        }
+        fn save_state(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn restore_state(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+        fn terminate(&mut self) -> Result<(), SlaveError> {
+            Ok(())
+        }
+    }
+
+    const OSC_X: VarRef = VarRef {
+        instance: 0,
+        variable: 2,
+    };
+    const OSC_V: VarRef = VarRef {
+        instance: 0,
+        variable: 3,
+    };
+    const OSC_F: VarRef = VarRef {
+        instance: 0,
+        variable: 4,
+    };
+    const DAMPER_V: VarRef = VarRef {
+        instance: 1,
+        variable: 0,
+    };
+    const DAMPER_F: VarRef = VarRef {
+        instance: 1,
+        variable: 1,
+    };
+
+    fn plan() -> SystemPlan {
+        SystemPlan {
+            instances: vec!["oscillator".into(), "damper".into()],
+            connections: vec![
+                Connection {
+                    from: DAMPER_F,
+                    to: OSC_F,
+                    automatic: false,
+                },
+                Connection {
+                    from: OSC_V,
+                    to: DAMPER_V,
+                    automatic: true,
+                },
+            ],
+            start_values: vec![(
+                VarRef {
+                    instance: 0,
+                    variable: 1,
+                },
+                StartValue::Real(4.0),
+            )],
+            recorded: vec![OSC_X, OSC_V, DAMPER_F],
+        }
+    }
+
+    fn system(osc: Oscillator, c: f64) -> CoupledSystem {
+        CoupledSystem::new(vec![Box::new(osc), Box::new(Damper::new(c))], &plan())
+    }
+
+    /// Closed form of m x'' + c x' + k x = 0 (m = 1, k = 4, underdamped).
+    fn exact_x(t: f64, c: f64, x0: f64, v0: f64) -> f64 {
+        let a = c / 2.0;
+        let w = (4.0 - a * a).sqrt();
+        (-a * t).exp() * (x0 * (w * t).cos() + (v0 + a * x0) / w * (w * t).sin())
+    }
+
+    fn run(
+        alg: &mut dyn CouplingAlgorithm,
+        h: f64,
+        stop: f64,
+        halve: Option<f64>,
+        osc: Oscillator,
+    ) -> Result<(CoupledSystem, f64), CouplingError> {
+        let mut sys = system(osc, 0.5);
+        sys.set_rollback_possible(true);
+        sys.initialize(0.0, stop, &plan())?;
+        let n = (stop / h).round() as u64;
+        let mut err = 0.0_f64;
+        for k in 0..n {
+            sys.advance_interval(alg, k as f64 * h, (k + 1) as f64 * h, halve)?;
+            let t = (k + 1) as f64 * h;
+            err = err.max((sys.output(OSC_X).unwrap() - exact_x(t, 0.5, 1.0, 0.0)).abs());
+        }
+        Ok((sys, err))
+    }
+
+    #[test]
+    fn exchange_order_puts_sources_before_feedthrough() {
+        let sys = system(Oscillator::new(1.0, 0.0), 0.5);
+        assert_eq!(sys.exchange_order(), &[0, 1]);
+        assert!(sys.warnings().is_empty());
+    }
+
+    #[test]
+    fn initial_exchange_respects_feedthrough() {
+        let mut sys = system(Oscillator::new(1.0, 2.0), 0.5);
+        sys.initialize(0.0, 1.0, &plan()).unwrap();
+        assert_eq!(sys.output(DAMPER_F), Some(-1.0), "F(0) = -c v0");
+        assert_eq!(sys.inputs(), &[-1.0, 2.0]);
+    }
+
+    #[test]
+    fn explicit_schemes_are_first_order() {
+        for alg in [
+            &mut Jacobi as &mut dyn CouplingAlgorithm,
+            &mut GaussSeidel::new(vec![0, 1]),
+            &mut GaussSeidel::new(vec![1, 0]),
+        ] {
+            let (_, e1) = run(alg, 0.01, 5.0, None, Oscillator::new(1.0, 0.0)).unwrap();
+            let (_, e2) = run(alg, 0.005, 5.0, None, Oscillator::new(1.0, 0.0)).unwrap();
+            let order = (e1 / e2).log2();
+            assert!(
+                (0.95..1.05).contains(&order),
+                "{}: order {order}",
+                alg.name()
+            );
+        }
+    }
+
+    #[test]
+    fn aitken_converges_each_step_and_is_first_order() {
+        let mut alg = Aitken::new(AitkenSettings::default(), 2);
+        let (sys, e1) = run(&mut alg, 0.01, 5.0, None, Oscillator::new(1.0, 0.0)).unwrap();
+        let (_, e2) = run(&mut alg, 0.005, 5.0, None, Oscillator::new(1.0, 0.0)).unwrap();
+        let order = (e1 / e2).log2();
+        assert!((0.95..1.05).contains(&order), "order {order}");
+        let c = sys.counters();
+        assert_eq!(c.steps, 500);
+        assert!(c.iterations > 2 * c.steps, "{c:?}");
+        // Converged: the held force equals -c v at the end of each step.
+        assert!((sys.inputs()[0] + 0.5 * sys.output(OSC_V).unwrap()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn discarded_steps_are_halved_or_stop() {
+        let mut osc = Oscillator::new(1.0, 0.0);
+        osc.max_step = 0.003;
+        let (sys, _) = run(
+            &mut GaussSeidel::new(vec![0, 1]),
+            0.01,
+            0.1,
+            Some(1e-5),
+            osc,
+        )
+        .unwrap();
+        let c = sys.counters();
+        assert_eq!(c.rejected_steps, 20, "two halvings per step: {c:?}");
+        assert_eq!(c.steps, 40, "four quarter steps per communication step");
+        // Same result as a run with the quarter step.
+        let (reference, _) = run(
+            &mut GaussSeidel::new(vec![0, 1]),
+            0.0025,
+            0.1,
+            None,
+            Oscillator::new(1.0, 0.0),
+        )
+        .unwrap();
+        let (a, b) = (sys.output(OSC_X).unwrap(), reference.output(OSC_X).unwrap());
+        assert!((a - b).abs() < 1e-14, "{a} vs {b}");
+
+        let mut osc = Oscillator::new(1.0, 0.0);
+        osc.max_step = 0.003;
+        let error = run(&mut Jacobi, 0.01, 0.1, None, osc)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            error.contains("t = 0 s: instance `oscillator` discarded the step of 0.01 s"),
+            "{error}"
+        );
+        assert!(error.contains("on_discard = \"halve\""), "{error}");
+
+        let mut osc = Oscillator::new(1.0, 0.0);
+        osc.max_step = 1e-6;
+        let error = run(&mut Jacobi, 0.01, 0.1, Some(1e-4), osc)
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains("below coupling.min_step"), "{error}");
+    }
+
+    #[test]
+    fn nan_stops_naming_time_instance_variable() {
+        let mut osc = Oscillator::new(1.0, 0.0);
+        osc.nan_after = 0.25;
+        let error = run(&mut GaussSeidel::new(vec![0, 1]), 0.1, 1.0, None, osc).unwrap_err();
+        let text = error.to_string();
+        assert!(
+            text.starts_with("t = 0.30000000000000004 s: `oscillator.x` is NaN"),
+            "{text}"
+        );
+    }
+}

@@ -152,11 +152,17 @@ impl FmuArchive {
                 path: path.to_owned(),
                 message: e.to_string(),
             })?;
-        let warnings = model
-            .validate()
-            .into_iter()
-            .map(|problem| problem.message)
-            .collect();
+        let warnings = {
+            // `validate` checks structured names with fmi-rs's flex/bison parser, which keeps
+            // its state in C globals: concurrent calls corrupt memory. One at a time.
+            static VALIDATION: Mutex<()> = Mutex::new(());
+            let _one_at_a_time = VALIDATION.lock().unwrap_or_else(|e| e.into_inner());
+            model
+                .validate()
+                .into_iter()
+                .map(|problem| problem.message)
+                .collect()
+        };
         let Some(cs) = &model.coSimulation else {
             return Err(LoadError::NotCoSimulation {
                 path: path.to_owned(),
@@ -295,10 +301,11 @@ fn extract(fmu: &Path, dir: &Path) -> Result<(), LoadError> {
     let mut archive = zip::ZipArchive::new(file).map_err(zip_err)?;
     for index in 0..archive.len() {
         let mut entry = archive.by_index(index).map_err(zip_err)?;
-        let Some(relative) = entry.enclosed_name() else {
+        let name = String::from_utf8_lossy(entry.name_raw()).into_owned();
+        let Some(relative) = enclosed(&name) else {
             return Err(LoadError::EntryEscapes {
                 path: fmu.to_owned(),
-                entry: String::from_utf8_lossy(entry.name_raw()).into_owned(),
+                entry: name,
             });
         };
         let target = dir.join(relative);
@@ -313,6 +320,29 @@ fn extract(fmu: &Path, dir: &Path) -> Result<(), LoadError> {
         io::copy(&mut entry, &mut out).map_err(io_err)?;
     }
     Ok(())
+}
+
+/// The relative path of a ZIP entry, or `None` when it would leave the extraction folder:
+/// absolute (`/x`, `\\x`, `C:x`), with a NUL, or with more `..` than folders before them.
+fn enclosed(name: &str) -> Option<PathBuf> {
+    let bytes = name.as_bytes();
+    if name.contains('\0')
+        || bytes.first().is_some_and(|b| *b == b'/' || *b == b'\\')
+        || (bytes.len() >= 2 && bytes[1] == b':')
+    {
+        return None;
+    }
+    let mut parts: Vec<&str> = Vec::new();
+    for part in name.split(['/', '\\']) {
+        match part {
+            "" | "." => {}
+            ".." => {
+                parts.pop()?;
+            }
+            part => parts.push(part),
+        }
+    }
+    (!parts.is_empty()).then(|| parts.iter().collect())
 }
 
 /// Converts the `fmi-rs` model description into the master's view.

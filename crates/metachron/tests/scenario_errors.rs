@@ -1,0 +1,163 @@
+//! Scenario files with mistakes: each error names the file, the key, the variable and what
+//! was expected.
+
+mod common;
+
+use std::path::Path;
+
+use metachron::{Scenario, Simulation};
+
+fn parse(text: &str) -> String {
+    Scenario::from_toml(text, Path::new("bad.toml"), Path::new("/"))
+        .expect_err("the scenario must be refused")
+        .to_string()
+}
+
+fn resolve(text: &str) -> String {
+    let scenario =
+        Scenario::from_toml(text, Path::new("bad.toml"), Path::new("/")).expect("parses");
+    Simulation::new(scenario)
+        .expect_err("the scenario must be refused")
+        .to_string()
+}
+
+#[test]
+fn unknown_key_is_refused() {
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "").replace("stop_time", "stpo_time");
+    let message = parse(&text);
+    assert!(message.starts_with("bad.toml: "), "{message}");
+    assert!(message.contains("unknown field `stpo_time`"), "{message}");
+    assert!(
+        message.contains("stop_time"),
+        "expected keys listed: {message}"
+    );
+}
+
+#[test]
+fn wrong_type_is_refused() {
+    let text =
+        common::pair_scenario("jacobi", 0.01, 1.0, "").replace("step = 0.01", "step = \"fast\"");
+    let message = parse(&text);
+    assert!(message.starts_with("bad.toml: "), "{message}");
+    assert!(message.contains("step"), "{message}");
+    assert!(message.contains("expected f64"), "{message}");
+}
+
+#[test]
+fn unknown_algorithm_lists_the_choices() {
+    let message = parse(&common::pair_scenario("gauss-seidle", 0.01, 1.0, ""));
+    assert!(
+        message.contains("unknown variant `gauss-seidle`"),
+        "{message}"
+    );
+    assert!(message.contains("`gauss-seidel`"), "{message}");
+}
+
+#[test]
+fn bad_values_name_the_key() {
+    let message = parse(&common::pair_scenario("jacobi", -0.01, 1.0, ""));
+    assert_eq!(
+        message,
+        "bad.toml: key `step`: expected a positive communication step [s], found -0.01"
+    );
+    let message = parse(&common::pair_scenario(
+        "jacobi",
+        0.01,
+        1.0,
+        "order = [\"damper\", \"oscillator\"]",
+    ));
+    assert!(
+        message.starts_with("bad.toml: key `coupling.order`: expected no `order`"),
+        "{message}"
+    );
+    let message = parse(&common::pair_scenario(
+        "gauss-seidel",
+        0.01,
+        1.0,
+        "order = [\"osc\", \"damper\"]",
+    ));
+    assert_eq!(
+        message,
+        "bad.toml: key `coupling.order[0]`: no FMU instance named `osc`; did you mean `oscillator`? (instances: oscillator, damper)"
+    );
+}
+
+#[test]
+fn missing_fmu_file_is_named() {
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "").replace("Damper.fmu", "Dampr.fmu");
+    let message = parse(&text);
+    assert!(
+        message.starts_with("bad.toml: key `fmu[1].path`: FMU file not found: "),
+        "{message}"
+    );
+    assert!(message.contains("Dampr.fmu"), "{message}");
+    assert!(message.contains("cargo xtask fmu"), "{message}");
+}
+
+#[test]
+fn unknown_parameter_lists_close_matches() {
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "").replace("k = 4.0", "kk = 4.0");
+    let message = resolve(&text);
+    assert!(
+        message.starts_with(
+            "bad.toml: key `fmu[0].parameters.kk`: instance `oscillator` (Oscillator) has no parameter or input named `kk`; did you mean `k`?"
+        ),
+        "{message}"
+    );
+    assert!(
+        message.contains("x0") && message.contains("F"),
+        "candidates listed: {message}"
+    );
+}
+
+#[test]
+fn unknown_connection_variable_is_named() {
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "")
+        + "\n[[connection]]\nfrom = \"damper.Force\"\nto = \"oscillator.F\"\n";
+    let message = resolve(&text);
+    assert!(
+        message.starts_with(
+            "bad.toml: key `connection[0].from`: instance `damper` (Damper) has no output named `Force`"
+        ),
+        "{message}"
+    );
+    assert!(message.contains("(outputs: F, E)"), "{message}");
+
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "")
+        + "\n[[connection]]\nfrom = \"oscillator.x\"\nto = \"oscillator.v\"\n";
+    let message = resolve(&text);
+    assert!(
+        message.starts_with("bad.toml: key `connection[0].to`: instance `oscillator` (Oscillator) has no input named `v`"),
+        "an output is not an input: {message}"
+    );
+}
+
+#[test]
+fn parameter_of_wrong_type_is_refused() {
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "").replace("c = 0.5", "c = \"soft\"");
+    let message = resolve(&text);
+    assert_eq!(
+        message,
+        "bad.toml: key `fmu[1].parameters.c`: expected a number (Real) for `damper.c`, found string `\"soft\"`"
+    );
+}
+
+#[test]
+fn unknown_output_variable_is_named() {
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "")
+        + "\n[output]\nvariables = [\"oscillator.y\"]\n";
+    let message = resolve(&text);
+    assert!(
+        message.starts_with("bad.toml: key `output.variables[0]`: instance `oscillator` (Oscillator) has no variable named `y`"),
+        "{message}"
+    );
+}
+
+#[test]
+fn example_and_embedded_scenarios_parse() {
+    common::fmu("Oscillator");
+    let root = common::repo_root();
+    Scenario::from_file(&root.join("examples/scenarios/oscillator-damper.toml"))
+        .expect("example scenario");
+    Scenario::default_scenario(&root).expect("embedded default scenario");
+}
