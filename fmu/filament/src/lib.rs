@@ -1,0 +1,340 @@
+//! The structural FMU of the cilia interface (`docs/interface.md`) for the reduced elastic
+//! filament of `metachron-filament`: a row of cilia, each a clamped elastic filament driven by
+//! a travelling active moment (the analogue of the paper's eq. 12).
+//!
+//! Inputs are the fluid's `Frest` and `R` of every node, treated implicitly inside the step
+//! (`F = Frest - R v`); with `R = 0` and `Frest = F` the coupling is the paper's explicit
+//! splitting (Section 4.4). Cilia are stepped in parallel with rayon.
+
+use metachron_filament::{
+    ActiveMoment, CiliaRow, Filament, FilamentConfig, FilamentError, FilamentParams, FilamentState,
+    IntegrationParameters, Mat3, NodeLoads, Vec3,
+};
+use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
+use metachron_interface::{CiliaLayout, Field, Slot, fields};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// Identity of one packaging (section `[fmu]` of `config.toml`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Identity {
+    /// `modelIdentifier` (and model name), e.g. `"Filament"` or `"FilamentRow8"`.
+    pub model_identifier: String,
+}
+
+/// `resources/config.toml` of the filament FMU (every key required, unknown keys are errors).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    /// Packaging identity.
+    pub fmu: Identity,
+    /// The row of cilia: count (fixes the variable table), base spacing \[m\], phase lag \[rad\].
+    pub row: CiliaRow,
+    /// Filament geometry and material.
+    pub filament: FilamentParams,
+    /// The active moment.
+    pub active: ActiveMoment,
+    /// Newton and blow-up settings.
+    pub integration: IntegrationParameters,
+}
+
+impl Config {
+    fn filament_config(&self) -> FilamentConfig {
+        FilamentConfig {
+            filament: self.filament.clone(),
+            active: self.active.clone(),
+            integration: self.integration.clone(),
+        }
+    }
+
+    fn layout(&self) -> CiliaLayout {
+        CiliaLayout::new(self.row.count, self.filament.segments + 1, &FIELDS)
+    }
+}
+
+/// The per-cilium variables, in value-reference order.
+const FIELDS: [Field; 8] = [
+    fields::BASE,
+    fields::PHASE_OFFSET,
+    fields::FORCE_AT_REST,
+    fields::RESISTANCE,
+    fields::POSITION,
+    fields::VELOCITY,
+    fields::PHASE,
+    fields::POWER,
+];
+const BASE: usize = 0;
+const PHI: usize = 1;
+const FREST: usize = 2;
+const R: usize = 3;
+const POSITION: usize = 4;
+const VELOCITY: usize = 5;
+const PHASE: usize = 6;
+const POWER: usize = 7;
+
+/// What the FMU state holds (the filament discretisation and the layout are rebuilt from the
+/// configuration).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Saved {
+    /// The configuration as TOML text (its serde form has tagged enums, which the binary
+    /// state format cannot hold).
+    config: String,
+    start_time: f64,
+    bases: Vec<Vec3>,
+    phis: Vec<f64>,
+    states: Vec<FilamentState>,
+    frest: Vec<Vec<Vec3>>,
+    resistance: Vec<Vec<Mat3>>,
+    stale: bool,
+}
+
+/// The filament FMU.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(try_from = "Saved", into = "Saved")]
+pub struct FilamentFmu {
+    config: Config,
+    filament: Filament,
+    layout: CiliaLayout,
+    start_time: f64,
+    bases: Vec<Vec3>,
+    phis: Vec<f64>,
+    states: Vec<FilamentState>,
+    /// Copy of the states before a step, restored if any cilium fails.
+    backup: Vec<FilamentState>,
+    frest: Vec<Vec<Vec3>>,
+    resistance: Vec<Vec<Mat3>>,
+    /// Parameters changed since the states were built.
+    stale: bool,
+}
+
+impl TryFrom<Saved> for FilamentFmu {
+    type Error = String;
+    fn try_from(s: Saved) -> Result<Self, String> {
+        let config: Config = toml::from_str(&s.config).map_err(|e| e.to_string())?;
+        let filament = Filament::new(config.filament_config()).map_err(|e| e.to_string())?;
+        Ok(Self {
+            layout: config.layout(),
+            config,
+            filament,
+            start_time: s.start_time,
+            bases: s.bases,
+            phis: s.phis,
+            backup: s.states.clone(),
+            states: s.states,
+            frest: s.frest,
+            resistance: s.resistance,
+            stale: s.stale,
+        })
+    }
+}
+
+impl From<FilamentFmu> for Saved {
+    fn from(m: FilamentFmu) -> Self {
+        Self {
+            config: toml::to_string(&m.config).unwrap_or_default(),
+            start_time: m.start_time,
+            bases: m.bases,
+            phis: m.phis,
+            states: m.states,
+            frest: m.frest,
+            resistance: m.resistance,
+            stale: m.stale,
+        }
+    }
+}
+
+/// Maps a filament error to the FMI status a master acts on: a step that did not converge or
+/// blew up is rejected (`fmi2Discard`, retry smaller), anything else is an error.
+fn model_error(cilium: usize, e: FilamentError) -> ModelError {
+    match e {
+        FilamentError::NewtonDidNotConverge { time, .. }
+        | FilamentError::SingularJacobian { time, .. }
+        | FilamentError::BlowUp { time, .. } => ModelError::StepRejected {
+            time,
+            reason: format!("cilium {}: {e}", cilium + 1),
+        },
+        FilamentError::NonFiniteInput { time, .. } | FilamentError::InvalidStep { time, .. } => {
+            ModelError::Solver {
+                time,
+                message: format!("cilium {}: {e}", cilium + 1),
+            }
+        }
+        other => ModelError::Fatal(format!("cilium {}: {other}", cilium + 1)),
+    }
+}
+
+impl FilamentFmu {
+    fn rebuild_states(&mut self) -> Result<(), ModelError> {
+        for (i, state) in self.states.iter_mut().enumerate() {
+            *state =
+                FilamentState::new(&self.filament, self.bases[i], self.phis[i], self.start_time)
+                    .map_err(|e| ModelError::InvalidValue {
+                        variable: format!("cilium[{}].base / phi", i + 1),
+                        value: format!("{:?}, {}", self.bases[i], self.phis[i]),
+                        expected: e.to_string(),
+                    })?;
+        }
+        self.stale = false;
+        Ok(())
+    }
+}
+
+impl FmuModel for FilamentFmu {
+    type Config = Config;
+
+    fn load_config(resources: &Resources) -> Result<Config, ModelError> {
+        resources.require_toml("config.toml")
+    }
+
+    fn info(c: &Config) -> ModelInfo {
+        ModelInfo {
+            model_name: c.fmu.model_identifier.clone(),
+            model_identifier: c.fmu.model_identifier.clone(),
+            description: format!(
+                "Row of {} elastic cilia ({} nodes each), clamped at the epithelium and driven \
+                 by a travelling active moment; structural side of the metachron cilia interface",
+                c.row.count,
+                c.filament.segments + 1
+            ),
+            start_time: 0.0,
+            stop_time: 5.0 / c.active.frequency,
+            step_size: 1.0 / (200.0 * c.active.frequency),
+        }
+    }
+
+    fn variables(c: &Config) -> Vec<Variable> {
+        let layout = c.layout();
+        layout.variables(
+            |slot| match slot.field {
+                BASE if slot.index == 1 => slot.cilium as f64 * c.row.spacing,
+                PHI => slot.cilium as f64 * c.row.phase_lag,
+                _ => 0.0,
+            },
+            |_| Vec::new(),
+        )
+    }
+
+    fn instantiate(c: &Config, _: &Logger) -> Result<Self, ModelError> {
+        let filament = Filament::new(c.filament_config()).map_err(|e| ModelError::Config {
+            file: "config.toml".into(),
+            message: e.to_string(),
+        })?;
+        let n = c.row.count;
+        let nodes = c.filament.segments + 1;
+        let bases: Vec<Vec3> = (0..n)
+            .map(|i| [0.0, i as f64 * c.row.spacing, 0.0])
+            .collect();
+        let phis: Vec<f64> = (0..n).map(|i| i as f64 * c.row.phase_lag).collect();
+        let mut model = Self {
+            layout: c.layout(),
+            config: c.clone(),
+            start_time: 0.0,
+            states: Vec::with_capacity(n),
+            backup: Vec::new(),
+            frest: vec![vec![[0.0; 3]; nodes]; n],
+            resistance: vec![vec![[[0.0; 3]; 3]; nodes]; n],
+            stale: true,
+            filament,
+            bases,
+            phis,
+        };
+        for i in 0..n {
+            let state = FilamentState::new(&model.filament, model.bases[i], model.phis[i], 0.0)
+                .map_err(|e| model_error(i, e))?;
+            model.states.push(state);
+        }
+        model.backup = model.states.clone();
+        Ok(model)
+    }
+
+    fn setup_experiment(&mut self, start_time: f64, _: Option<f64>, _: Option<f64>) {
+        self.start_time = start_time;
+        self.stale = true;
+    }
+
+    fn exit_initialization(&mut self, _: &Logger) -> Result<(), ModelError> {
+        self.rebuild_states()
+    }
+
+    fn prepare_outputs(&mut self) -> Result<(), ModelError> {
+        if self.stale {
+            self.rebuild_states()?;
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, _: f64, h: f64, _: &Logger) -> Result<StepResult, ModelError> {
+        self.backup.clone_from(&self.states);
+        let filament = &self.filament;
+        let result = self
+            .states
+            .par_iter_mut()
+            .zip(self.frest.par_iter().zip(self.resistance.par_iter()))
+            .enumerate()
+            .try_for_each(|(i, (state, (force, resistance)))| {
+                let loads = NodeLoads {
+                    force,
+                    resistance: Some(resistance),
+                };
+                filament
+                    .step(state, h, &loads)
+                    .map(|_| ())
+                    .map_err(|e| model_error(i, e))
+            });
+        if result.is_err() {
+            std::mem::swap(&mut self.states, &mut self.backup);
+        }
+        result.map(|()| StepResult::Completed)
+    }
+
+    fn get_real(&self, vr: u32) -> f64 {
+        let Some(Slot {
+            cilium: i,
+            field,
+            index,
+        }) = self.layout.locate(vr)
+        else {
+            return f64::NAN;
+        };
+        let state = &self.states[i];
+        match field {
+            BASE => self.bases[i][index],
+            PHI => self.phis[i],
+            FREST => self.frest[i][index / 3][index % 3],
+            R => self.resistance[i][index / 9][index / 3 % 3][index % 3],
+            POSITION => state.positions()[index / 3][index % 3],
+            VELOCITY => state.velocities()[index / 3][index % 3],
+            PHASE => state.beat_phase(&self.filament),
+            POWER => state.active_power(),
+            _ => f64::NAN,
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        let Some(Slot {
+            cilium: i,
+            field,
+            index,
+        }) = self.layout.locate(vr)
+        else {
+            return Ok(());
+        };
+        match field {
+            BASE => {
+                self.bases[i][index] = value;
+                self.stale = true;
+            }
+            PHI => {
+                self.phis[i] = value;
+                self.stale = true;
+            }
+            FREST => self.frest[i][index / 3][index % 3] = value,
+            R => self.resistance[i][index / 9][index / 3 % 3][index % 3] = value,
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
+metachron_fmi::export_fmu!(FilamentFmu);

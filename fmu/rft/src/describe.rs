@@ -1,0 +1,4 @@
+//! Prints the RFT fluid FMU's model description for a resources directory (`cargo xtask fmu`).
+fn main() {
+    metachron_fmi::describe_main::<rft_fmu::RftFmu>();
+}
