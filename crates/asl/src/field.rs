@@ -115,13 +115,13 @@ impl<L: Location> Field<L> {
             .map(|v| v.abs())
             .reduce(|| 0.0, f64::max)
     }
-    /// Index of the largest absolute value and that value.
+    /// Index of the largest absolute value and that value (a NaN counts as infinite).
     pub fn argmax_abs(&self) -> ([usize; 3], f64) {
         let (n, v) = self
             .data
             .par_iter()
             .enumerate()
-            .map(|(n, v)| (n, v.abs()))
+            .map(|(n, v)| (n, if v.is_nan() { f64::INFINITY } else { v.abs() }))
             .reduce(|| (0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
         (self.unravel(n), v)
     }

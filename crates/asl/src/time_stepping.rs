@@ -112,7 +112,8 @@ fn cfl_check(
                     } else {
                         g.dx_centres(f)
                     };
-                    (n, u.abs() * dt / h)
+                    let c = u.abs() * dt / h;
+                    (n, if c.is_nan() { f64::INFINITY } else { c })
                 })
                 .reduce(|| (0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
         (c, v.x.unravel(n))

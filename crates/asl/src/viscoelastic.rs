@@ -144,12 +144,14 @@ pub struct ViscoelasticStress {
 }
 
 /// Velocity gradient $L_{ab} = \partial_b v_a$ \[1/s\] at the centre of cell `[i, j, k]`.
+///
+/// x-derivatives of the tangential components use cells `first_cell..nx` only (one-sided next
+/// to that bound): across the PCL/mucus interface the slope jumps with the viscosity ratio.
 pub fn velocity_gradient(
     grid: &CartesianGrid,
     v: &VectorField,
-    i: usize,
-    j: usize,
-    k: usize,
+    [i, j, k]: [usize; 3],
+    first_cell: usize,
 ) -> [[f64; 3]; 3] {
     let (nx, ny, nz) = (grid.nx(), grid.ny(), grid.nz());
     let (jm, jp) = ((j + ny - 1) % ny, (j + 1) % ny);
@@ -157,7 +159,10 @@ pub fn velocity_gradient(
     let cx = |i: usize, j: usize, k: usize| 0.5 * (v.x.get(i, j, k) + v.x.get(i + 1, j, k));
     let cy = |i: usize, j: usize, k: usize| 0.5 * (v.y.get(i, j, k) + v.y.get(i, (j + 1) % ny, k));
     let cz = |i: usize, j: usize, k: usize| 0.5 * (v.z.get(i, j, k) + v.z.get(i, j, (k + 1) % nz));
-    let (im, ip) = (i.saturating_sub(1), (i + 1).min(nx - 1));
+    let (im, ip) = (
+        i.saturating_sub(1).max(first_cell.min(i)),
+        (i + 1).min(nx - 1),
+    );
     let hx = grid.x_centre(ip) - grid.x_centre(im);
     let ddx = |f: &dyn Fn(usize, usize, usize) -> f64| {
         if hx > 0.0 {
@@ -351,7 +356,7 @@ impl ViscoelasticStress {
                 for j in 0..ny {
                     for k in 0..nz {
                         let n = j * nz + k;
-                        let l = velocity_gradient(grid, v, i, j, k);
+                        let l = velocity_gradient(grid, v, [i, j, k], off);
                         let t =
                             source_step([a[n], b[n], c[n], d[n], e[n], f[n]], &l, mu_p, lambda, h);
                         a[n] = t[0];

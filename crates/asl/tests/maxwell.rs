@@ -101,7 +101,11 @@ fn oscillatory_shear_gives_maxwell_moduli() {
                 gl += 2.0 / (gamma0 * per_period as f64) * txy * (omega * t).cos();
             }
         }
-        errs.push(((gs - storage) / storage).abs().max(((gl - loss) / loss).abs()));
+        errs.push(
+            ((gs - storage) / storage)
+                .abs()
+                .max(((gl - loss) / loss).abs()),
+        );
         println!("G' {gs:e} (exact {storage:e}), G'' {gl:e} (exact {loss:e})");
     }
     let p = orders(&errs);
@@ -126,9 +130,8 @@ fn wave_propagation_advects_a_smooth_stress_at_high_resolution() {
         let mut v = VectorField::zeros(&g);
         v.y.fill(speed);
         let mut s = ViscoelasticStress::new(&g, m, Limiter::MonotonizedCentral, None).unwrap();
-        s.stress_mut().components[3].fill_with(|_, j, _| {
-            (2.0 * PI * (j as f64 + 0.5) / ny as f64).sin() + 2.0
-        });
+        s.stress_mut().components[3]
+            .fill_with(|_, j, _| (2.0 * PI * (j as f64 + 0.5) / ny as f64).sin() + 2.0);
         let steps = 2 * ny; // Courant number 0.5
         let dt = t_end / steps as f64;
         for n in 0..steps {

@@ -76,7 +76,10 @@ fn decaying_taylor_green_vortex_is_second_order_in_time() {
     let n = 16;
     let runs: Vec<_> = [10usize, 20, 40, 80].iter().map(|&s| run(n, s)).collect();
     // Temporal error by successive halving (the spatial error is common to all runs).
-    let temporal: Vec<f64> = runs.windows(2).map(|w| max_diff(&w[0].0, &w[1].0) / U).collect();
+    let temporal: Vec<f64> = runs
+        .windows(2)
+        .map(|w| max_diff(&w[0].0, &w[1].0) / U)
+        .collect();
     let total: Vec<f64> = runs.iter().map(|r| max_diff(&r.0, &r.1) / U).collect();
     let p = orders(&temporal);
     println!("temporal differences {temporal:?}, orders {p:?}; errors vs exact {total:?}");

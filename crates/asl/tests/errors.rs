@@ -1,0 +1,119 @@
+//! A bad state stops the run with an error naming time, cell and variable (never a panic).
+
+use metachron_asl::{
+    AslError, AslParameters, GridParameters, ImposedVelocity, Simulation, TopBoundary, VectorField,
+};
+
+fn small(top: TopBoundary) -> Simulation {
+    let mut p = AslParameters::paper(top);
+    p.grid = GridParameters {
+        pcl_cells: 2,
+        mucus_cells: 4,
+        ny: 4,
+        nz: 4,
+        length_y: 4e-6,
+        length_z: 4e-6,
+        ..GridParameters::default()
+    };
+    Simulation::new(p).unwrap()
+}
+
+const STILL: TopBoundary = TopBoundary::Lid {
+    velocity: [0.0, 0.0],
+};
+
+#[test]
+fn nan_is_reported_with_cell_and_variable() {
+    let mut sim = small(STILL);
+    let g = sim.model().grid().clone();
+    let mut v = VectorField::zeros(&g);
+    v.z.set(3, 2, 1, f64::NAN);
+    sim.model_mut().set_velocity(&v);
+    match sim.step(1e-6) {
+        Err(AslError::NonFinite { cell, variable, .. }) => {
+            assert_eq!(variable, "velocity_z");
+            assert_eq!(cell, [3, 2, 1]);
+        }
+        other => panic!("expected NonFinite, got {other:?}"),
+    }
+}
+
+#[test]
+fn cfl_violation_is_reported() {
+    let mut sim = small(STILL);
+    let g = sim.model().grid().clone();
+    let mut v = VectorField::zeros(&g);
+    v.y.set(4, 1, 2, 1.0); // 1 m/s across 1 um cells
+    sim.model_mut().set_velocity(&v);
+    let err = sim.step(1e-5).unwrap_err();
+    match err {
+        AslError::CflViolation {
+            cell,
+            variable,
+            courant,
+            time,
+            ..
+        } => {
+            assert_eq!((cell, variable), ([4, 1, 2], "velocity_y"));
+            assert!((courant - 10.0).abs() < 1e-9);
+            assert_eq!(time, 0.0);
+        }
+        other => panic!("expected CflViolation, got {other:?}"),
+    }
+    assert!(err.to_string().contains("velocity_y"));
+}
+
+#[test]
+fn loss_of_positive_definiteness_is_reported() {
+    let mut sim = small(STILL);
+    let m = sim.model().parameters().maxwell.unwrap();
+    let s = sim.model_mut().stress_mut().unwrap().stress_mut();
+    // c_xx = 1 + tau_xx / G < 0 in mucus cell 1 (grid cell 3).
+    s.components[0].set(1, 2, 3, -3.0 * m.modulus());
+    match sim.step(1e-6) {
+        Err(AslError::LossOfPositiveDefiniteness { cell, minor, .. }) => {
+            assert_eq!(cell, [3, 2, 3]);
+            assert_eq!(minor, 1);
+        }
+        other => panic!("expected LossOfPositiveDefiniteness, got {other:?}"),
+    }
+}
+
+#[test]
+fn imposed_cell_velocities_are_applied_and_bad_indices_rejected() {
+    let mut sim = small(TopBoundary::AirShear {
+        amplitude: [0.0, 0.0],
+        period: 1.0,
+    });
+    let g = sim.model().grid().clone();
+    let imposed = ImposedVelocity::cell(&g, [1, 3, 3], [0.0, 1e-5, 0.0]);
+    sim.model_mut().set_imposed_velocities(imposed.to_vec());
+    sim.step(1e-6).unwrap();
+    // The imposed motion drives the fluid (it is the initial value of the step).
+    let moved = sim.model().velocity().y.max_abs();
+    assert!(moved > 1e-7, "{moved:e}");
+    // The projected field stays divergence-free.
+    let mut div = metachron_asl::Field::zeros(&g);
+    metachron_asl::operators::divergence(&g, sim.model().velocity(), &mut div);
+    assert!(div.max_abs() * g.dx(0) < 1e-12 * moved);
+    sim.model_mut()
+        .set_imposed_velocities(vec![ImposedVelocity {
+            component: metachron_asl::Component::X,
+            index: [99, 0, 0],
+            value: 0.0,
+        }]);
+    assert!(matches!(
+        sim.step(1e-6),
+        Err(AslError::InvalidParameter { .. })
+    ));
+}
+
+#[test]
+fn unknown_configuration_keys_are_rejected() {
+    let p = AslParameters::paper(STILL);
+    let mut json = serde_json::to_value(&p).unwrap();
+    json["viscosty"] = serde_json::json!(1.0);
+    assert!(serde_json::from_value::<AslParameters>(json).is_err());
+    let back: AslParameters = serde_json::from_value(serde_json::to_value(&p).unwrap()).unwrap();
+    assert_eq!(back, p);
+}
