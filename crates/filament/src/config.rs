@@ -8,34 +8,34 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::FilamentError;
 
-/// Cilium length from Table 1 of the paper (7000 nm) [m].
+/// Cilium length from Table 1 of the paper (7000 nm) \[m\].
 pub const PAPER_CILIUM_LENGTH: f64 = 7.0e-6;
-/// Cilium radius, half the diameter D = 225 nm of Table 1 [m].
+/// Cilium radius, half the diameter D = 225 nm of Table 1 \[m\].
 pub const PAPER_CILIUM_RADIUS: f64 = 112.5e-9;
 /// Flexural rigidity of one microtubule used in the paper's Section 5, EI = 1.0e-24 N m².
 pub const PAPER_MICROTUBULE_EI: f64 = 1.0e-24;
 /// Microtubules of a 9+2 axoneme: 9 doublets (18 tubules, A and B) plus the central pair.
 pub const AXONEME_MICROTUBULES: usize = 20;
 /// Human tracheal/bronchial beat frequency, about 14 Hz (shared/reference/fulford-blake-beat.md,
-/// "Measured scales for human airways") [Hz].
+/// "Measured scales for human airways") \[Hz\].
 pub const AIRWAY_BEAT_FREQUENCY: f64 = 14.0;
 
 /// Geometry and material of one elastic cilium (a clamped, inextensible Kirchhoff rod).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FilamentParams {
-    /// Cilium length L [m]. Airway preset: `7.0e-6` m (paper Table 1).
+    /// Cilium length L \[m\]. Airway preset: `7.0e-6` m (paper Table 1).
     pub length: f64,
-    /// Cilium radius a [m]; sets the lumped mass (and, on the fluid side, the drag).
+    /// Cilium radius a \[m\]; sets the lumped mass (and, on the fluid side, the drag).
     /// Airway preset: `112.5e-9` m (paper Table 1, D = 225 nm).
     pub radius: f64,
-    /// Effective bending rigidity EI of the whole axoneme [N m²].
+    /// Effective bending rigidity EI of the whole axoneme \[N m²\].
     /// Airway preset: `2.0e-23` N m² = 20 microtubules x 1.0e-24 N m² (paper Section 5's
     /// microtubule value), i.e. the rigidities of the 9 doublets and the central pair added
     /// as if the tubules slid freely (no nexin shear stiffness). Measured axonemes are stiffer
     /// when the tubules are cross-linked; the value is a parameter for that reason.
     pub bending_rigidity: f64,
-    /// Mass density of the cilium [kg/m³], used only for the lumped node masses that keep the
+    /// Mass density of the cilium \[kg/m³\], used only for the lumped node masses that keep the
     /// step well posed when no resistance is passed. Airway preset: `1000.0` kg/m³ (water-like;
     /// an assumption, the paper gives none). Inertia is negligible at these scales (the
     /// inertial time m/zeta is about 1e-8 s).
@@ -58,14 +58,14 @@ pub struct FilamentParams {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ActiveMoment {
-    /// Beat frequency f [Hz]. Airway preset: `14.0` Hz (human trachea and bronchi, shared
+    /// Beat frequency f \[Hz\]. Airway preset: `14.0` Hz (human trachea and bronchi, shared
     /// reference file).
     pub frequency: f64,
-    /// Wavenumber k of the travelling moment wave [rad/m]; positive travels base to tip.
+    /// Wavenumber k of the travelling moment wave \[rad/m\]; positive travels base to tip.
     pub wavenumber: f64,
-    /// Oscillating amplitude profile m_1(s) [N m], at least 2 samples, s = 0 .. L evenly.
+    /// Oscillating amplitude profile m_1(s) \[N m\], at least 2 samples, s = 0 .. L evenly.
     pub amplitude: Vec<f64>,
-    /// Static profile m_0(s) [N m], at least 2 samples, s = 0 .. L evenly.
+    /// Static profile m_0(s) \[N m\], at least 2 samples, s = 0 .. L evenly.
     pub mean: Vec<f64>,
 }
 
@@ -73,11 +73,11 @@ pub struct ActiveMoment {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct IntegrationParameters {
-    /// Newton stops when the max-norm of the angle increment is below this [rad]. Preset `1e-11`.
+    /// Newton stops when the max-norm of the angle increment is below this \[rad\]. Preset `1e-11`.
     pub newton_tolerance: f64,
     /// Newton iteration limit per step. Preset `30`.
     pub max_newton_iterations: usize,
-    /// A node speed above this is reported as blow-up [m/s]. Preset `1.0` m/s, about 1000 times
+    /// A node speed above this is reported as blow-up \[m/s\]. Preset `1.0` m/s, about 1000 times
     /// the tip speed of the airway beat (2 pi f L = 6e-4 m/s).
     pub max_node_speed: f64,
     /// Rotate each node's resistance tensor R with the node's tangent over the step,
@@ -148,13 +148,13 @@ impl ActiveMoment {
         }
     }
 
-    /// Angular frequency omega = 2 pi f [rad/s].
+    /// Angular frequency omega = 2 pi f \[rad/s\].
     pub fn angular_frequency(&self) -> f64 {
         2.0 * std::f64::consts::PI * self.frequency
     }
 
-    /// The active moment M_a(s, t) [N m] at arc length `s` [m] for a cilium of length `length`
-    /// and phase `phase` [rad].
+    /// The active moment M_a(s, t) \[N m\] at arc length `s` \[m\] for a cilium of length `length`
+    /// and phase `phase` \[rad\].
     pub fn moment(&self, s: f64, t: f64, length: f64, phase: f64) -> f64 {
         let arg = self.wavenumber * s - self.angular_frequency() * t + phase;
         sample_linear(&self.mean, s / length)
@@ -225,7 +225,7 @@ impl FilamentConfig {
     }
 }
 
-/// Linear interpolation of `samples`, evenly spaced on [0, 1], at `u` (clamped to [0, 1]).
+/// Linear interpolation of `samples`, evenly spaced on \[0, 1\], at `u` (clamped to \[0, 1\]).
 fn sample_linear(samples: &[f64], u: f64) -> f64 {
     let n = samples.len() - 1;
     let x = u.clamp(0.0, 1.0) * n as f64;

@@ -34,9 +34,9 @@ pub enum CouplingScheme {
 pub struct CiliaRow {
     /// Number of cilia (packaging defaults 1 and 8).
     pub count: usize,
-    /// Base spacing along y [m]; cilium m (0-based) stands at (0, m * spacing, 0).
+    /// Base spacing along y \[m\]; cilium m (0-based) stands at (0, m * spacing, 0).
     pub spacing: f64,
-    /// Phase lag between neighbours [rad]; cilium m has the eq. (12) phase m * phase_lag.
+    /// Phase lag between neighbours \[rad\]; cilium m has the eq. (12) phase m * phase_lag.
     pub phase_lag: f64,
 }
 
@@ -165,7 +165,7 @@ impl CoupledRow {
         &self.cilia
     }
 
-    /// One communication step of `dt` [s] for every cilium: structure step with the fluid
+    /// One communication step of `dt` \[s\] for every cilium: structure step with the fluid
     /// output of the previous communication point, then the fluid at the new state.
     pub fn step(&mut self, dt: f64) -> Result<(), FilamentError> {
         let (filament, fluid, scheme) = (&self.filament, &self.fluid, self.scheme);
@@ -199,15 +199,15 @@ impl CoupledRow {
 /// Time series of one cilium, sampled at every communication point (t = 0 included).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct CiliumRecord {
-    /// Tip position [m].
+    /// Tip position \[m\].
     pub tip: Vec<Vec3>,
-    /// Beat phase psi = omega t - phi [rad].
+    /// Beat phase psi = omega t - phi \[rad\].
     pub beat_phase: Vec<f64>,
-    /// Active power [W].
+    /// Active power \[W\].
     pub active_power: Vec<f64>,
-    /// Power the fluid does on the cilium, sum F . v [W] (negative: dissipation).
+    /// Power the fluid does on the cilium, sum F . v \[W\] (negative: dissipation).
     pub fluid_power: Vec<f64>,
-    /// Flux diagnostic along y [m³/s] (see [`ResistiveForceTheory::flux_y`]).
+    /// Flux diagnostic along y \[m³/s\] (see [`ResistiveForceTheory::flux_y`]).
     pub flux_y: Vec<f64>,
     /// Largest relative deviation of the centreline length from L over the run.
     pub max_length_error: f64,
@@ -216,11 +216,11 @@ pub struct CiliumRecord {
 /// Result of [`simulate_beat`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BeatRecord {
-    /// Communication times [s].
+    /// Communication times \[s\].
     pub time: Vec<f64>,
     /// One record per cilium, row order.
     pub cilia: Vec<CiliumRecord>,
-    /// Node positions of cilium 0 at every communication point of the last cycle [m].
+    /// Node positions of cilium 0 at every communication point of the last cycle \[m\].
     pub last_cycle_shapes: Vec<Vec<Vec3>>,
 }
 
@@ -307,7 +307,7 @@ impl StabilityVerdict {
     }
 }
 
-/// Stability probe of a coupling scheme at the communication step `dt` [s]: an unforced
+/// Stability probe of a coupling scheme at the communication step `dt` \[s\]: an unforced
 /// cilium released from a small bend that contains every mode up to the shortest (a smooth
 /// bend plus a zig-zag of 1e-3 rad) relaxes in the fluid for `steps` steps. Physically its
 /// bending energy only decays, so growth (or a failed step) means the scheme is unstable.

@@ -32,7 +32,7 @@ pub enum FilamentError {
     /// An input value is NaN or infinite.
     #[error("non-finite `{quantity}` at node {node} (0-based) at t = {time} s")]
     NonFiniteInput {
-        /// Simulated time at the start of the step [s].
+        /// Simulated time at the start of the step \[s\].
         time: f64,
         /// 0-based node index (base = 0).
         node: usize,
@@ -42,9 +42,9 @@ pub enum FilamentError {
     /// The communication or integration step is not a positive finite number.
     #[error("step size {dt} s at t = {time} s is not positive and finite")]
     InvalidStep {
-        /// Simulated time at the start of the step [s].
+        /// Simulated time at the start of the step \[s\].
         time: f64,
-        /// The step that was asked for [s].
+        /// The step that was asked for \[s\].
         dt: f64,
     },
     /// Newton's method did not converge within the iteration limit.
@@ -53,11 +53,11 @@ pub enum FilamentError {
          (last angle increment {increment} rad)"
     )]
     NewtonDidNotConverge {
-        /// Simulated time at the end of the attempted step [s].
+        /// Simulated time at the end of the attempted step \[s\].
         time: f64,
         /// Iterations performed.
         iterations: usize,
-        /// Max-norm of the last Newton increment [rad].
+        /// Max-norm of the last Newton increment \[rad\].
         increment: f64,
     },
     /// The Newton Jacobian is singular (zero pivot).
@@ -65,7 +65,7 @@ pub enum FilamentError {
         "singular Newton Jacobian at segment {segment} (0-based) on the step ending at t = {time} s"
     )]
     SingularJacobian {
-        /// Simulated time at the end of the attempted step [s].
+        /// Simulated time at the end of the attempted step \[s\].
         time: f64,
         /// 0-based segment (unknown) index of the zero pivot.
         segment: usize,
@@ -75,7 +75,7 @@ pub enum FilamentError {
         "`{quantity}` = {value} at node {node} (0-based) at t = {time} s exceeds its bound {bound}"
     )]
     BlowUp {
-        /// Simulated time at the end of the step [s].
+        /// Simulated time at the end of the step \[s\].
         time: f64,
         /// 0-based node index.
         node: usize,

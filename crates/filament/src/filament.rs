@@ -35,10 +35,10 @@ use crate::config::{ActiveMoment, FilamentConfig};
 use crate::error::FilamentError;
 use crate::linalg::{DenseMatrix, ZeroPivot};
 
-/// Largest Newton increment of any angle per iteration [rad].
+/// Largest Newton increment of any angle per iteration \[rad\].
 const MAX_ANGLE_INCREMENT: f64 = 0.5;
 
-/// A 3-vector [x, y, z] in the interface coordinates (x wall-normal, y effective stroke).
+/// A 3-vector \[x, y, z\] in the interface coordinates (x wall-normal, y effective stroke).
 pub type Vec3 = [f64; 3];
 /// A 3x3 tensor, row-major: `m[a][b]` is row a, column b.
 pub type Mat3 = [[f64; 3]; 3];
@@ -54,9 +54,9 @@ pub type Mat3 = [[f64; 3]; 3];
 /// z components are reacted by the planarity constraint.
 #[derive(Debug, Clone, Copy)]
 pub struct NodeLoads<'a> {
-    /// Velocity-independent force per node [N], `N_s + 1` entries.
+    /// Velocity-independent force per node \[N\], `N_s + 1` entries.
     pub force: &'a [Vec3],
-    /// Linear resistance tensor per node [N s/m] (`N_s + 1` entries) or none.
+    /// Linear resistance tensor per node \[N s/m\] (`N_s + 1` entries) or none.
     pub resistance: Option<&'a [Mat3]>,
 }
 
@@ -70,7 +70,7 @@ pub struct StepReport {
 /// One earlier time level, kept for BDF2.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct History {
-    /// Step that led from this level to the current one [s].
+    /// Step that led from this level to the current one \[s\].
     dt: f64,
     angles: Vec<f64>,
     positions: Vec<Vec3>,
@@ -92,8 +92,8 @@ pub struct FilamentState {
 }
 
 impl FilamentState {
-    /// A straight cilium at rest, normal to the wall, at time `time` [s] with its base at `base`
-    /// [m] (base x must be 0, on the epithelium) and beat phase offset `phase` [rad] (the paper's
+    /// A straight cilium at rest, normal to the wall, at time `time` \[s\] with its base at `base`
+    /// \[m\] (base x must be 0, on the epithelium) and beat phase offset `phase` \[rad\] (the paper's
     /// $\phi^{(m)}$ of eq. 12).
     pub fn new(
         filament: &Filament,
@@ -104,7 +104,7 @@ impl FilamentState {
         Self::from_angles(filament, base, phase, time, vec![0.0; filament.segments()])
     }
 
-    /// A cilium at rest with the given segment angles [rad] from the wall normal towards +y
+    /// A cilium at rest with the given segment angles \[rad\] from the wall normal towards +y
     /// (`N_s` entries, base segment first).
     pub fn from_angles(
         filament: &Filament,
@@ -162,36 +162,36 @@ impl FilamentState {
         self
     }
 
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub fn time(&self) -> f64 {
         self.time
     }
-    /// Node positions [m], base (node 0) to tip.
+    /// Node positions \[m\], base (node 0) to tip.
     pub fn positions(&self) -> &[Vec3] {
         &self.positions
     }
-    /// Node velocities [m/s], base (node 0) to tip.
+    /// Node velocities \[m/s\], base (node 0) to tip.
     pub fn velocities(&self) -> &[Vec3] {
         &self.velocities
     }
-    /// Segment angles from the wall normal towards +y [rad], base segment first.
+    /// Segment angles from the wall normal towards +y \[rad\], base segment first.
     pub fn angles(&self) -> &[f64] {
         &self.angles
     }
-    /// Base position [m].
+    /// Base position \[m\].
     pub fn base(&self) -> Vec3 {
         self.base
     }
-    /// Phase offset $\phi$ of this cilium [rad].
+    /// Phase offset $\phi$ of this cilium \[rad\].
     pub fn phase_offset(&self) -> f64 {
         self.phase
     }
-    /// Mechanical power of the active moment at the current time [W]:
+    /// Mechanical power of the active moment at the current time \[W\]:
     /// $P = \sum_b M_a(s_b, t)\,\dot\Delta_b$ (BDF2 rate; 0 before the first step).
     pub fn active_power(&self) -> f64 {
         self.active_power
     }
-    /// Beat phase of the active forcing [rad], see [`Filament::beat_phase`].
+    /// Beat phase of the active forcing \[rad\], see [`Filament::beat_phase`].
     pub fn beat_phase(&self, filament: &Filament) -> f64 {
         filament.beat_phase(self)
     }
@@ -202,11 +202,11 @@ impl FilamentState {
 #[derive(Debug, Clone)]
 pub struct Filament {
     config: FilamentConfig,
-    /// Segment length h = L / N_s [m].
+    /// Segment length h = L / N_s \[m\].
     h: f64,
-    /// Voronoi length of every node, `h/2, h, ..., h, h/2` [m].
+    /// Voronoi length of every node, `h/2, h, ..., h, h/2` \[m\].
     node_length: Vec<f64>,
-    /// Lumped node masses [kg].
+    /// Lumped node masses \[kg\].
     mass: Vec<f64>,
 }
 
@@ -258,11 +258,11 @@ impl Filament {
     pub fn nodes(&self) -> usize {
         self.segments() + 1
     }
-    /// Segment length h = L / N_s [m].
+    /// Segment length h = L / N_s \[m\].
     pub fn segment_length(&self) -> f64 {
         self.h
     }
-    /// Voronoi (surface share) length of each node [m]: h/2 at base and tip, h inside.
+    /// Voronoi (surface share) length of each node \[m\]: h/2 at base and tip, h inside.
     pub fn node_lengths(&self) -> &[f64] {
         &self.node_length
     }
@@ -271,14 +271,14 @@ impl Filament {
         &self.config.active
     }
 
-    /// Beat phase $\psi = \omega t - \phi$ [rad], unwrapped (it grows by $2\pi$ per cycle).
+    /// Beat phase $\psi = \omega t - \phi$ \[rad\], unwrapped (it grows by $2\pi$ per cycle).
     /// The forcing of eq. (12), $\cos(k s - \omega t + \phi) = \cos(k s - \psi)$, so the
     /// paper's $\phi$ is a phase lag: a cilium with larger $\phi$ beats later.
     pub fn beat_phase(&self, state: &FilamentState) -> f64 {
         self.config.active.angular_frequency() * state.time - state.phase
     }
 
-    /// Bending energy of a state [J] (without the active term).
+    /// Bending energy of a state \[J\] (without the active term).
     pub fn bending_energy(&self, state: &FilamentState) -> f64 {
         let ei = self.config.filament.bending_rigidity;
         let mut prev = 0.0;
@@ -291,7 +291,7 @@ impl Filament {
         e
     }
 
-    /// Arc length of the discrete centreline of a state [m] (sum of segment lengths).
+    /// Arc length of the discrete centreline of a state \[m\] (sum of segment lengths).
     pub fn centreline_length(state: &FilamentState) -> f64 {
         state
             .positions
@@ -349,7 +349,7 @@ impl Filament {
         Ok(())
     }
 
-    /// Advances `state` by `dt` [s] under `loads` (see [`NodeLoads`] for how the fluid force
+    /// Advances `state` by `dt` \[s\] under `loads` (see [`NodeLoads`] for how the fluid force
     /// and resistance are passed). On error the state is left unchanged, so a master can retry
     /// with a smaller step (FMI `fmi2Discard`).
     pub fn step(

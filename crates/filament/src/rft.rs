@@ -19,30 +19,30 @@ use crate::config::{finite, positive};
 use crate::error::FilamentError;
 use crate::filament::{Mat3, Vec3, norm, sub};
 
-/// Viscosity of the periciliary liquid, mu = 1e-3 Pa s (paper Section 3.1.5) [Pa s].
+/// Viscosity of the periciliary liquid, mu = 1e-3 Pa s (paper Section 3.1.5) \[Pa s\].
 pub const PAPER_PCL_VISCOSITY: f64 = 1.0e-3;
 
-/// Drag coefficients per unit length, tangential $\zeta_t$ and normal $\zeta_n$ [Pa s = N s/m²].
+/// Drag coefficients per unit length, tangential $\zeta_t$ and normal $\zeta_n$ \[Pa s = N s/m²\].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, tag = "model", rename_all = "kebab-case")]
 pub enum DragCoefficients {
     /// Gray & Hancock (1955, J. Exp. Biol. 32, 802):
     /// $\zeta_n = 4\pi\mu/(\ln(2\lambda/a) + 1/2)$, $\zeta_t = 2\pi\mu/(\ln(2\lambda/a) - 1/2)$.
     GrayHancock {
-        /// Length scale lambda [m] (Gray & Hancock: the wavelength; for a cilium often L).
+        /// Length scale lambda \[m\] (Gray & Hancock: the wavelength; for a cilium often L).
         wavelength: f64,
     },
     /// Lighthill (1976, SIAM Rev. 18, 161), with $q = 0.09\lambda$:
     /// $\zeta_n = 4\pi\mu/(\ln(2q/a) + 1/2)$, $\zeta_t = 2\pi\mu/\ln(2q/a)$.
     Lighthill {
-        /// Wavelength lambda of the bending wave [m].
+        /// Wavelength lambda of the bending wave \[m\].
         wavelength: f64,
     },
     /// Coefficients given directly.
     Given {
-        /// Tangential drag per unit length zeta_t [N s/m²].
+        /// Tangential drag per unit length zeta_t \[N s/m²\].
         tangential: f64,
-        /// Normal drag per unit length zeta_n [N s/m²].
+        /// Normal drag per unit length zeta_n \[N s/m²\].
         normal: f64,
     },
 }
@@ -51,13 +51,13 @@ pub enum DragCoefficients {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RftConfig {
-    /// Dynamic viscosity mu [Pa s]. Airway preset: `1e-3` Pa s (paper Section 3.1.5, PCL).
+    /// Dynamic viscosity mu \[Pa s\]. Airway preset: `1e-3` Pa s (paper Section 3.1.5, PCL).
     pub viscosity: f64,
-    /// Cilium radius a [m]. Airway preset: `112.5e-9` m (paper Table 1).
+    /// Cilium radius a \[m\]. Airway preset: `112.5e-9` m (paper Table 1).
     pub radius: f64,
     /// Which drag law. Airway preset: Lighthill with wavelength L = 7e-6 m.
     pub coefficients: DragCoefficients,
-    /// Background shear rate gamma-dot of u_y = gamma-dot * x [1/s]. Airway preset `0.0`.
+    /// Background shear rate gamma-dot of u_y = gamma-dot * x \[1/s\]. Airway preset `0.0`.
     pub shear_rate: f64,
 }
 
@@ -78,13 +78,13 @@ impl RftConfig {
 /// Per-node fluid output for one cilium, all SI, node 0 = base.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FluidLoads {
-    /// Hydrodynamic force on each node at the velocities it was evaluated with [N]
+    /// Hydrodynamic force on each node at the velocities it was evaluated with \[N\]
     /// (interface variable `F`).
     pub force: Vec<Vec3>,
-    /// Force the node would feel at rest at its current position, $F + R v$ [N]
+    /// Force the node would feel at rest at its current position, $F + R v$ \[N\]
     /// (interface variable `Frest`).
     pub force_at_rest: Vec<Vec3>,
-    /// Resistance tensor $R = -\partial F/\partial v$ [N s/m] (interface variable `R`).
+    /// Resistance tensor $R = -\partial F/\partial v$ \[N s/m\] (interface variable `R`).
     pub resistance: Vec<Mat3>,
 }
 
@@ -158,22 +158,22 @@ impl ResistiveForceTheory {
     pub fn config(&self) -> &RftConfig {
         &self.config
     }
-    /// Tangential drag coefficient zeta_t [N s/m²].
+    /// Tangential drag coefficient zeta_t \[N s/m²\].
     pub fn zeta_tangential(&self) -> f64 {
         self.zeta_t
     }
-    /// Normal drag coefficient zeta_n [N s/m²].
+    /// Normal drag coefficient zeta_n \[N s/m²\].
     pub fn zeta_normal(&self) -> f64 {
         self.zeta_n
     }
 
-    /// Background velocity at position `r` [m/s].
+    /// Background velocity at position `r` \[m/s\].
     pub fn background_velocity(&self, r: Vec3) -> Vec3 {
         [0.0, self.config.shear_rate * r[0], 0.0]
     }
 
     /// Evaluates force, force at rest and resistance of every node of one cilium from its
-    /// node positions [m] and velocities [m/s] into `out` (sized for the same node count).
+    /// node positions \[m\] and velocities \[m/s\] into `out` (sized for the same node count).
     #[allow(clippy::needless_range_loop)] // tensor components read best as indices
     pub fn evaluate(
         &self,
@@ -266,7 +266,7 @@ impl ResistiveForceTheory {
         Ok(())
     }
 
-    /// Volume flux along +y [m³/s] that node forces `force` (exerted by the fluid on the
+    /// Volume flux along +y \[m³/s\] that node forces `force` (exerted by the fluid on the
     /// cilium, so the cilium pushes the fluid with $-F$) at heights $x$ produce above a no-slip
     /// wall: the flux of a Stokeslet parallel to a plane wall, $Q = h F_y / (\pi\mu)$
     /// (Blake's image system, 1971; as used for cilia by Vilfan & Jülicher, PRL 96, 058102,

@@ -4,7 +4,7 @@
 
 use metachron_filament::{Filament, FilamentConfig, FilamentState, NodeLoads};
 
-/// Tip deflection of the relaxed filament with `segments` segments under tip load `p` [N].
+/// Tip deflection of the relaxed filament with `segments` segments under tip load `p` \[N\].
 fn tip_deflection(segments: usize, p: f64) -> (f64, f64) {
     let mut cfg = FilamentConfig::airway();
     cfg.filament.segments = segments;

@@ -20,7 +20,7 @@ fn first_mode_slope(s: f64, l: f64) -> f64 {
     slope(s) / shape(l)
 }
 
-/// Measured relaxation time [s] and the predicted one, for `segments` segments.
+/// Measured relaxation time \[s\] and the predicted one, for `segments` segments.
 fn relaxation_time(segments: usize, steps_per_tau: usize) -> (f64, f64) {
     let mut cfg = FilamentConfig::airway();
     cfg.filament.segments = segments;

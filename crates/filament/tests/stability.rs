@@ -12,7 +12,7 @@ fn verdict(scheme: CouplingScheme, corotate: bool, dt: f64) -> StabilityVerdict 
     probe_stability(&filament, &RftConfig::airway(), scheme, dt, 2000).unwrap()
 }
 
-/// Communication step of 200 steps per 14 Hz beat cycle [s].
+/// Communication step of 200 steps per 14 Hz beat cycle \[s\].
 const BEAT_STEP: f64 = 1.0 / (14.0 * 200.0);
 
 #[test]
