@@ -69,11 +69,8 @@ fn force_is_affine_in_velocity_with_the_reported_resistance() {
             -2.0 * share * (v[i][1] - u_y),
             -2.0 * share * v[i][2],
         ];
-        for a in 0..3 {
-            assert!(
-                (out.force[i][a] - want[a]).abs() < 1e-14,
-                "node {i} comp {a}"
-            );
+        for (a, want) in want.iter().enumerate() {
+            assert!((out.force[i][a] - want).abs() < 1e-14, "node {i} comp {a}");
             let rv: f64 = (0..3).map(|b| out.resistance[i][a][b] * v[i][b]).sum();
             assert!((out.force[i][a] - (out.force_at_rest[i][a] - rv)).abs() < 1e-14);
         }
