@@ -26,7 +26,11 @@
 //! Node velocities and accelerations are the variable-step BDF2 derivatives of positions and
 //! velocities (backward Euler on the first step), the forcing and the resistance are taken at
 //! $t^{n+1}$: the step is fully implicit, so a resistance $R$ passed in by the fluid damps the
-//! stiff bending modes unconditionally. Newton's method runs on the $N$ angles with the exact
+//! stiff bending modes unconditionally. With
+//! [`IntegrationParameters::corotate_resistance`](crate::IntegrationParameters) each node's
+//! $R_i$ is rotated with the node tangent over the step, $R_i(\theta) = Q R_i Q^{\mathsf T}$,
+//! which removes the one-step geometry lag of a fluid resistance (exact for RFT). Newton's
+//! method (damped to at most 0.5 rad per iteration) runs on the $N$ angles with the exact
 //! Jacobian, dense $N\times N$.
 
 use serde::{Deserialize, Serialize};
