@@ -138,6 +138,7 @@ pub struct ViscoelasticStress {
     stress: SymmetricTensorField,
     scratch: Field<Center>,
     ghost: Vec<f64>,
+    zeros: Vec<f64>,
     pads: Vec<Mutex<(Vec<f64>, Vec<f64>)>>,
     interface: Option<InterfaceClosure>,
     reverse_sweeps: bool,
@@ -153,42 +154,78 @@ pub fn velocity_gradient(
     [i, j, k]: [usize; 3],
     first_cell: usize,
 ) -> [[f64; 3]; 3] {
-    let (nx, ny, nz) = (grid.nx(), grid.ny(), grid.nz());
-    let (jm, jp) = ((j + ny - 1) % ny, (j + 1) % ny);
-    let (km, kp) = ((k + nz - 1) % nz, (k + 1) % nz);
-    let cx = |i: usize, j: usize, k: usize| 0.5 * (v.x.get(i, j, k) + v.x.get(i + 1, j, k));
-    let cy = |i: usize, j: usize, k: usize| 0.5 * (v.y.get(i, j, k) + v.y.get(i, (j + 1) % ny, k));
-    let cz = |i: usize, j: usize, k: usize| 0.5 * (v.z.get(i, j, k) + v.z.get(i, j, (k + 1) % nz));
-    let (im, ip) = (
-        i.saturating_sub(1).max(first_cell.min(i)),
-        (i + 1).min(nx - 1),
-    );
-    let hx = grid.x_centre(ip) - grid.x_centre(im);
-    let ddx = |f: &dyn Fn(usize, usize, usize) -> f64| {
-        if hx > 0.0 {
-            (f(ip, j, k) - f(im, j, k)) / hx
-        } else {
-            0.0
+    GradientStencil::new(grid, v, i, first_cell).at(j, k)
+}
+
+/// The slices of one x-plane that the centred velocity gradient reads (no index arithmetic
+/// beyond neighbour selection in the hot loop).
+struct GradientStencil<'a> {
+    ux: [&'a [f64]; 2],
+    uy: [&'a [f64]; 3],
+    uz: [&'a [f64]; 3],
+    ny: usize,
+    nz: usize,
+    idx: f64,
+    ihx: f64,
+    idy: f64,
+    idz: f64,
+}
+
+impl<'a> GradientStencil<'a> {
+    fn new(grid: &CartesianGrid, v: &'a VectorField, i: usize, first_cell: usize) -> Self {
+        let nx = grid.nx();
+        let im = i.saturating_sub(1).max(first_cell.min(i));
+        let ip = (i + 1).min(nx - 1);
+        let hx = grid.x_centre(ip) - grid.x_centre(im);
+        Self {
+            ux: [v.x.plane(i), v.x.plane(i + 1)],
+            uy: [v.y.plane(im), v.y.plane(i), v.y.plane(ip)],
+            uz: [v.z.plane(im), v.z.plane(i), v.z.plane(ip)],
+            ny: grid.ny(),
+            nz: grid.nz(),
+            idx: 1.0 / grid.dx(i),
+            ihx: if hx > 0.0 { 1.0 / hx } else { 0.0 },
+            idy: 1.0 / grid.dy(),
+            idz: 1.0 / grid.dz(),
         }
-    };
-    let (dy2, dz2) = (2.0 * grid.dy(), 2.0 * grid.dz());
-    [
+    }
+
+    #[inline]
+    fn at(&self, j: usize, k: usize) -> [[f64; 3]; 3] {
+        let (ny, nz) = (self.ny, self.nz);
+        let jm = if j == 0 { ny - 1 } else { j - 1 };
+        let jp = if j + 1 == ny { 0 } else { j + 1 };
+        let km = if k == 0 { nz - 1 } else { k - 1 };
+        let kp = if k + 1 == nz { 0 } else { k + 1 };
+        let n = j * nz + k;
+        let [x0, x1] = self.ux;
+        let cx = |m: usize| 0.5 * (x0[m] + x1[m]);
+        let cy = |p: &[f64], j: usize, k: usize| {
+            0.5 * (p[j * nz + k] + p[if j + 1 == ny { k } else { (j + 1) * nz + k }])
+        };
+        let cz = |p: &[f64], j: usize, k: usize| {
+            0.5 * (p[j * nz + k] + p[j * nz + if k + 1 == nz { 0 } else { k + 1 }])
+        };
+        let (y0, z0) = (self.uy[1], self.uz[1]);
+        let (hy, hz) = (0.5 * self.idy, 0.5 * self.idz);
         [
-            (v.x.get(i + 1, j, k) - v.x.get(i, j, k)) / grid.dx(i),
-            (cx(i, jp, k) - cx(i, jm, k)) / dy2,
-            (cx(i, j, kp) - cx(i, j, km)) / dz2,
-        ],
-        [
-            ddx(&cy),
-            (v.y.get(i, jp, k) - v.y.get(i, j, k)) / grid.dy(),
-            (cy(i, j, kp) - cy(i, j, km)) / dz2,
-        ],
-        [
-            ddx(&cz),
-            (cz(i, jp, k) - cz(i, jm, k)) / dy2,
-            (v.z.get(i, j, kp) - v.z.get(i, j, k)) / grid.dz(),
-        ],
-    ]
+            [
+                (x1[n] - x0[n]) * self.idx,
+                (cx(jp * nz + k) - cx(jm * nz + k)) * hy,
+                (cx(j * nz + kp) - cx(j * nz + km)) * hz,
+            ],
+            [
+                (cy(self.uy[2], j, k) - cy(self.uy[0], j, k)) * self.ihx,
+                (y0[jp * nz + k] - y0[n]) * self.idy,
+                (cy(y0, j, kp) - cy(y0, j, km)) * hz,
+            ],
+            [
+                (cz(self.uz[2], j, k) - cz(self.uz[0], j, k)) * self.ihx,
+                (cz(z0, jp, k) - cz(z0, jm, k)) * hy,
+                (z0[j * nz + kp] - z0[n]) * self.idz,
+            ],
+        ]
+    }
 }
 
 /// Symmetric 3x3 from the six stored components.
@@ -266,6 +303,7 @@ impl ViscoelasticStress {
             stress: SymmetricTensorField::with_shape(shape),
             scratch: Field::with_shape(shape),
             ghost: vec![0.0; grid.ny() * grid.nz()],
+            zeros: vec![0.0; grid.ny() * grid.nz()],
             pads: (0..threads)
                 .map(|_| Mutex::new((vec![0.0; grid.nz() + 4], vec![0.0; grid.nz() + 1])))
                 .collect(),
@@ -352,11 +390,11 @@ impl ViscoelasticStress {
             .zip(c5.data_mut().par_chunks_mut(pl))
             .enumerate()
             .for_each(|(il, (((((a, b), c), d), e), f))| {
-                let i = il + off;
+                let stencil = GradientStencil::new(grid, v, il + off, off);
                 for j in 0..ny {
                     for k in 0..nz {
                         let n = j * nz + k;
-                        let l = velocity_gradient(grid, v, [i, j, k], off);
+                        let l = stencil.at(j, k);
                         let t =
                             source_step([a[n], b[n], c[n], d[n], e[n], f[n]], &l, mu_p, lambda, h);
                         a[n] = t[0];
@@ -574,9 +612,10 @@ impl ViscoelasticStress {
 
     /// Adds `factor` times the face divergence of the stress, $\nabla_h\cdot\tau$ \[Pa/m\], to `out`.
     ///
-    /// The tangential components on the interface face and on the top face are left out
-    /// (`top_included = false` for a traction-driven top): there the total traction is carried by
-    /// the implicit viscous flux (see [`crate::stokes`]).
+    /// Shear components on the edges of x-faces are averages of the four cells around them.
+    /// They are left out on the interface face, and on the top face when `top_included` is false
+    /// (traction-driven top): there the total traction is carried by the implicit viscous flux
+    /// (see [`crate::stokes`]).
     pub fn add_divergence(
         &self,
         grid: &CartesianGrid,
@@ -586,41 +625,33 @@ impl ViscoelasticStress {
     ) {
         let (nx, ny, nz) = (grid.nx(), grid.ny(), grid.nz());
         let off = self.offset;
-        let (dy, dz) = (grid.dy(), grid.dz());
-        let t = |c: usize, i: usize, j: usize, k: usize| -> f64 {
+        let (idy, idz) = (1.0 / grid.dy(), 1.0 / grid.dz());
+        let zeros = &self.zeros;
+        let comps = &self.stress.components;
+        let plane = |c: usize, i: usize| -> &[f64] {
             if i < off || i >= nx {
-                0.0
+                zeros
             } else {
-                self.stress.components[c].get(i - off, j, k)
+                comps[c].plane(i - off)
             }
         };
-        let wp = |j: usize, n: usize| (j + n - 1) % n;
-        // Tangential component `c` (1: xy, 2: xz) at x-face f and tangential face index `jj`.
-        let x_edge = |c: usize, f: usize, j: usize, k: usize| -> f64 {
-            let (ja, ka) = if c == 1 {
-                (wp(j, ny), k)
-            } else {
-                (j, wp(k, nz))
-            };
+        let wrap = |j: usize, n: usize| {
+            (
+                if j == 0 { n - 1 } else { j - 1 },
+                if j + 1 == n { 0 } else { j + 1 },
+            )
+        };
+        // Weights of the cells below / above x-face f in its shear edges.
+        let weights = |f: usize| -> (f64, f64) {
             if f == off && off > 0 {
-                return 0.0;
+                (0.0, 0.0)
+            } else if f == nx {
+                if top_included { (0.5, 0.0) } else { (0.0, 0.0) }
+            } else if f == 0 {
+                (0.0, 0.5)
+            } else {
+                (0.25, 0.25)
             }
-            if f == nx {
-                return if top_included {
-                    0.5 * (t(c, nx - 1, j, k) + t(c, nx - 1, ja, ka))
-                } else {
-                    0.0
-                };
-            }
-            if f == 0 {
-                return 0.5 * (t(c, 0, j, k) + t(c, 0, ja, ka));
-            }
-            0.25 * (t(c, f - 1, j, k) + t(c, f - 1, ja, ka) + t(c, f, j, k) + t(c, f, ja, ka))
-        };
-        // yz component at the (y-face j, z-face k) edge of depth i.
-        let yz_edge = |i: usize, j: usize, k: usize| -> f64 {
-            let (jm, km) = (wp(j, ny), wp(k, nz));
-            0.25 * (t(4, i, j, k) + t(4, i, jm, k) + t(4, i, j, km) + t(4, i, jm, km))
         };
         out.x
             .data_mut()
@@ -630,25 +661,21 @@ impl ViscoelasticStress {
                 if f == 0 || f >= nx || f < off {
                     return;
                 }
-                let h = grid.dx_centres(f);
-                // xy and xz at the (x-face f, y-face j) / (x-face f, z-face k) edges.
-                let e = |c: usize, j: usize, k: usize| -> f64 {
-                    let (ja, ka) = if c == 1 {
-                        (wp(j, ny), k)
-                    } else {
-                        (j, wp(k, nz))
-                    };
-                    0.25 * (t(c, f - 1, j, k)
-                        + t(c, f - 1, ja, ka)
-                        + t(c, f, j, k)
-                        + t(c, f, ja, ka))
-                };
+                let ih = 1.0 / grid.dx_centres(f);
+                let (a0, a1) = (plane(0, f - 1), plane(0, f));
+                let (b0, b1) = (plane(1, f - 1), plane(1, f));
+                let (c0, c1) = (plane(2, f - 1), plane(2, f));
                 for j in 0..ny {
+                    let (jm, jp) = wrap(j, ny);
                     for k in 0..nz {
-                        let div = (t(0, f, j, k) - t(0, f - 1, j, k)) / h
-                            + (e(1, (j + 1) % ny, k) - e(1, j, k)) / dy
-                            + (e(2, j, (k + 1) % nz) - e(2, j, k)) / dz;
-                        o[j * nz + k] += factor * div;
+                        let (km, kp) = wrap(k, nz);
+                        let n = j * nz + k;
+                        let (ym, yp) = (jm * nz + k, jp * nz + k);
+                        let (zm, zp) = (j * nz + km, j * nz + kp);
+                        let div = (a1[n] - a0[n]) * ih
+                            + 0.25 * (b0[yp] - b0[ym] + b1[yp] - b1[ym]) * idy
+                            + 0.25 * (c0[zp] - c0[zm] + c1[zp] - c1[zm]) * idz;
+                        o[n] += factor * div;
                     }
                 }
             });
@@ -661,16 +688,34 @@ impl ViscoelasticStress {
                 if i < off {
                     return;
                 }
-                let h = grid.dx(i);
+                let idx = 1.0 / grid.dx(i);
+                let (lo, up) = (weights(i), weights(i + 1));
+                let below = i.checked_sub(1).map_or(nx, |b| b);
+                let xy = [plane(1, below), plane(1, i), plane(1, i + 1)];
+                let xz = [plane(2, below), plane(2, i), plane(2, i + 1)];
+                let (t3, t4, t5) = (plane(3, i), plane(4, i), plane(5, i));
                 for j in 0..ny {
+                    let (jm, jp) = wrap(j, ny);
                     for k in 0..nz {
+                        let (km, kp) = wrap(k, nz);
                         let n = j * nz + k;
-                        let dyv = (x_edge(1, i + 1, j, k) - x_edge(1, i, j, k)) / h
-                            + (t(3, i, j, k) - t(3, i, wp(j, ny), k)) / dy
-                            + (yz_edge(i, j, (k + 1) % nz) - yz_edge(i, j, k)) / dz;
-                        let dzv = (x_edge(2, i + 1, j, k) - x_edge(2, i, j, k)) / h
-                            + (yz_edge(i, (j + 1) % ny, k) - yz_edge(i, j, k)) / dy
-                            + (t(5, i, j, k) - t(5, i, j, wp(k, nz))) / dz;
+                        let (ym, zm) = (jm * nz + k, j * nz + km);
+                        let pair_y = |p: &[f64]| p[n] + p[ym];
+                        let pair_z = |p: &[f64]| p[n] + p[zm];
+                        let exy = (up.0 * pair_y(xy[1]) + up.1 * pair_y(xy[2]))
+                            - (lo.0 * pair_y(xy[0]) + lo.1 * pair_y(xy[1]));
+                        let exz = (up.0 * pair_z(xz[1]) + up.1 * pair_z(xz[2]))
+                            - (lo.0 * pair_z(xz[0]) + lo.1 * pair_z(xz[1]));
+                        let dyv = exy * idx
+                            + (t3[n] - t3[ym]) * idy
+                            + 0.25
+                                * (t4[j * nz + kp] + t4[jm * nz + kp] - t4[zm] - t4[jm * nz + km])
+                                * idz;
+                        let dzv = exz * idx
+                            + 0.25
+                                * (t4[jp * nz + k] + t4[jp * nz + km] - t4[ym] - t4[jm * nz + km])
+                                * idy
+                            + (t5[n] - t5[zm]) * idz;
                         oy[n] += factor * dyv;
                         oz[n] += factor * dzv;
                     }
