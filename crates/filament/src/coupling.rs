@@ -166,7 +166,9 @@ impl CoupledRow {
     }
 
     /// One communication step of `dt` \[s\] for every cilium: structure step with the fluid
-    /// output of the previous communication point, then the fluid at the new state.
+    /// output of the previous communication point, then the fluid at the new state. The step
+    /// is all or nothing: if any cilium fails, the whole row is left as it was (the first error
+    /// is returned), so a master can retry the step.
     pub fn step(&mut self, dt: f64) -> Result<(), FilamentError> {
         let (filament, fluid, scheme) = (&self.filament, &self.fluid, self.scheme);
         let one = |c: &mut CoupledCilium| -> Result<(), FilamentError> {
@@ -188,11 +190,14 @@ impl CoupledRow {
                 &mut c.fluid,
             )
         };
-        if self.cilia.len() == 1 {
-            one(&mut self.cilia[0])
+        let mut next = self.cilia.clone();
+        if next.len() == 1 {
+            one(&mut next[0])?;
         } else {
-            self.cilia.par_iter_mut().try_for_each(one)
+            next.par_iter_mut().try_for_each(one)?;
         }
+        self.cilia = next;
+        Ok(())
     }
 }
 

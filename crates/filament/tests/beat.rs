@@ -33,7 +33,7 @@ fn driven_beat_is_bounded_periodic_and_conserves_length() {
     }
 
     // Periodic: after the start-up the tip path repeats from cycle to cycle, the difference
-    // between successive cycles shrinking geometrically (measured 2.8e-5 L then 1.3e-6 L).
+    // between successive cycles shrinking geometrically (measured 3.1e-5 L then 1.5e-6 L).
     let cycle = |k: usize| &c.tip[k * steps..(k + 1) * steps];
     let diff = |a: &[[f64; 3]], b: &[[f64; 3]]| {
         a.iter()
@@ -59,7 +59,8 @@ fn driven_beat_is_bounded_periodic_and_conserves_length() {
         fluid / steps as f64
     );
     assert!(active > 0.0);
-    assert!(imbalance < 0.02, "power imbalance {imbalance}");
+    // Measured 2.3e-4 at 200 steps per cycle (BDF2 and coupling error, second order).
+    assert!(imbalance < 1e-3, "power imbalance {imbalance}");
 
     // Effective stroke towards +y: positive mean flux along y.
     let flux: f64 = c.flux_y[last].iter().sum::<f64>() / steps as f64;
@@ -90,4 +91,28 @@ fn row_of_eight_matches_single_cilia_with_the_same_phase() {
         let tip = *record.cilia[m].tip.last().unwrap();
         assert_eq!(tip, shifted, "cilium {m}: row {tip:?} vs alone {shifted:?}");
     }
+}
+
+#[test]
+fn a_failed_row_step_leaves_every_cilium_unchanged() {
+    // Lagged explicit drag at a beat-resolving step fails within a few steps (docs/coupling.md);
+    // the row must then be exactly as before the failed step.
+    let mut sc = BeatScenario::airway(8);
+    sc.coupling = metachron_filament::CouplingScheme::LaggedExplicit;
+    let filament = Filament::new(sc.filament.clone()).unwrap();
+    let fluid = ResistiveForceTheory::new(sc.fluid.clone()).unwrap();
+    let mut row = CoupledRow::new(filament, fluid, &sc.row, sc.coupling).unwrap();
+    let dt = 1.0 / (14.0 * 200.0);
+    for n in 0..10 {
+        let before = row.cilia().to_vec();
+        match row.step(dt) {
+            Ok(()) => continue,
+            Err(e) => {
+                println!("step {n} failed as expected: {e}");
+                assert_eq!(row.cilia(), &before[..]);
+                return;
+            }
+        }
+    }
+    panic!("lagged explicit drag at 200 steps per cycle did not fail");
 }
