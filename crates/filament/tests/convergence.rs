@@ -9,6 +9,10 @@ use metachron_filament::{
 /// Filament alone with a fixed isotropic node resistance (normal RFT coefficient), driven by the
 /// airway active moment from rest for `t_end`; returns node positions at `t_end`.
 fn filament_alone(t_end: f64, steps: usize) -> Vec<Vec3> {
+    run_filament_alone((0..steps).map(|_| t_end / steps as f64))
+}
+
+fn run_filament_alone(steps: impl Iterator<Item = f64>) -> Vec<Vec3> {
     let filament = Filament::new(FilamentConfig::airway()).unwrap();
     let zeta = ResistiveForceTheory::new(metachron_filament::RftConfig::airway())
         .unwrap()
@@ -35,11 +39,21 @@ fn filament_alone(t_end: f64, steps: usize) -> Vec<Vec3> {
         filament.step(&mut state, warm, &loads).unwrap();
     }
     let mut state = state.without_history();
-    let dt = t_end / steps as f64;
-    for _ in 0..steps {
+    for dt in steps {
         filament.step(&mut state, dt, &loads).unwrap();
     }
     state.positions().to_vec()
+}
+
+/// As [`filament_alone`] but with variable steps: `steps` steps whose sizes vary by a factor
+/// up to 3 from one step to the next (pattern 1, 2, 0.7, 1.5, 0.5, repeated), scaled to end at
+/// `t_end`. Tests the variable-step BDF2 coefficients an FMU needs for variable communication
+/// steps.
+fn filament_alone_variable(t_end: f64, steps: usize) -> Vec<Vec3> {
+    let pattern = [1.0, 2.0, 0.7, 1.5, 0.5];
+    let weights: Vec<f64> = (0..steps).map(|k| pattern[k % pattern.len()]).collect();
+    let total: f64 = weights.iter().sum();
+    run_filament_alone(weights.iter().map(|w| w * t_end / total))
 }
 
 /// Coupled with RFT through the implicit-resistance interface, R co-rotated or not; from a
@@ -111,6 +125,26 @@ fn filament_integrator_is_second_order_in_time() {
         (finest - 2.0).abs() < 0.1,
         "observed order {finest} on the finest pair"
     );
+}
+
+#[test]
+fn filament_integrator_is_second_order_with_variable_steps() {
+    let t_end = 0.5 / 14.0;
+    let length = FilamentConfig::airway().filament.length;
+    let reference = filament_alone(t_end, 12800);
+    let steps = [50, 100, 200, 400];
+    let errors: Vec<f64> = steps
+        .iter()
+        .map(|&n| max_distance(&filament_alone_variable(t_end, n), &reference) / length)
+        .collect();
+    for (w, n) in errors.windows(2).zip(steps.windows(2)) {
+        let order = (w[0] / w[1]).log2();
+        println!(
+            "variable steps {:4} -> {:4}: error/L {:.3e} -> {:.3e}, order {order:.3}",
+            n[0], n[1], w[0], w[1]
+        );
+        assert!((order - 2.0).abs() < 0.2, "observed order {order}");
+    }
 }
 
 #[test]
