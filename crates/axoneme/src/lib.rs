@@ -16,7 +16,14 @@ pub mod error;
 pub mod rotation;
 pub mod section;
 pub mod solver;
+pub mod spline;
+pub mod config;
+pub mod axoneme;
 pub mod structure;
 pub mod units;
 
+pub use axoneme::{Axoneme, CentrelineLoad};
+pub use config::{AxonemeConfig, DyneinForcing, DyneinWave};
 pub use error::{AxonemeError, Result};
+pub use solver::{Bdf2, NewtonParameters, Rk23, Rk23Parameters, SolveReport};
+pub use structure::{NodalLoad, Structure};

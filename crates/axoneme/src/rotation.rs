@@ -3,7 +3,7 @@
 //! Node rotations are updated multiplicatively with spatial spin increments,
 //! `R <- exp(Δφ) R`, which is what makes large rotations exact (no small-angle parametrisation).
 
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
 /// Skew-symmetric matrix `a~` with `a~ b = a × b`.
 pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
@@ -16,8 +16,22 @@ pub fn exp(v: &Vector3<f64>) -> Rotation3<f64> {
 }
 
 /// Logarithm map: rotation vector of `r` (angle in `[0, π]`).
+///
+/// Computed through the unit quaternion, `ψ = 2 atan2(|v|, w) v/|v|`, which is accurate to
+/// round-off for small angles (the `acos` of the trace loses half the digits there and can
+/// return NaN when round-off pushes the trace above 3).
 pub fn log(r: &Rotation3<f64>) -> Vector3<f64> {
-    r.scaled_axis()
+    let q = UnitQuaternion::from_rotation_matrix(r);
+    let (w, v) = if q.w < 0.0 {
+        (-q.w, -q.imag())
+    } else {
+        (q.w, q.imag())
+    };
+    let s = v.norm();
+    if s < 1e-150 {
+        return v * 2.0;
+    }
+    v * (2.0 * s.atan2(w) / s)
 }
 
 /// Left Jacobian `J_L(ψ)`: `exp(ψ + δψ) ≈ exp(J_L δψ) exp(ψ)`.
@@ -56,6 +70,10 @@ mod tests {
         let j = left_jacobian(&psi);
         let ji = left_jacobian_inv(&psi);
         assert!((j * ji - Matrix3::identity()).norm() < 1e-12);
+        // log is exact for tiny and near-π angles
+        for v in [Vector3::new(1e-9, -2e-10, 3e-9), Vector3::new(0.0, 0.0, 3.1)] {
+            assert!((log(&exp(&v)) - v).norm() < 1e-15 * v.norm().max(1.0) * 10.0);
+        }
         let h = 1e-6;
         for k in 0..3 {
             let mut d = Vector3::zeros();

@@ -483,10 +483,6 @@ impl Structure {
         self.ndof = n;
     }
 
-    pub(crate) fn dof_table(&self) -> &[[Option<usize>; 6]] {
-        &self.dof
-    }
-
     /// Global DOFs of an element's 12 local slots.
     fn slots_translational(&self, nodes: [usize; 4]) -> [Option<usize>; 12] {
         let mut s = [None; 12];
@@ -609,6 +605,9 @@ impl Structure {
             let internal = &mut out.internal;
             let values = &mut out.values;
             self.for_each_element(t, tangent, |slots, f, k| {
+                if std::env::var("AXO_DEBUG").is_ok() && (!f.iter().all(|v| v.is_finite()) || k.is_some_and(|k| !k.iter().all(|v| v.is_finite()))) {
+                    eprintln!("non-finite element slots {slots:?} f {f:?}");
+                }
                 for (a, ga) in slots.iter().enumerate() {
                     if let Some(ga) = ga {
                         internal[*ga] += f[a];

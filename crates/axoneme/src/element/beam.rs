@@ -170,6 +170,9 @@ impl Beam {
         let st = self.state(&x[0], &r[0], &x[1], &r[1]);
         let f = self.force_from(&st);
         let km = self.material_stiffness(&st);
+        // Difference in element-local coordinates (x_i at the origin): the force depends on
+        // x_j - x_i only, and this avoids cancellation against the absolute coordinates.
+        let x = [Vector3::zeros(), x[1] - x[0]];
         let ht = 1e-6 * self.length;
         let hr = 1e-6;
         let mut jac = LocalMatrix::zeros();

@@ -1,0 +1,400 @@
+//! The 9+2 axoneme of one cilium (Sections 2 and 3.2): geometry of Table 1, the eleven
+//! microtubules as beams (eq. 1: eleven curves), the link springs, membrane and central
+//! sheath, dynein forcing (eq. 12), lumped masses (eq. 17), loads on the membrane and the
+//! centreline output (the paper's `F`: the average of the microtubule nodes).
+//!
+//! Coordinates: `x` is wall normal with the wall (basal body) at `x = 0`, the cilium beats in a
+//! `z = const` plane, i.e. bends in the x-y plane. Doublet m (m = 0..8) sits at angle
+//! `θ_m = 2πm/9` from the y axis on the doublet circle, the central pair on the z axis. Every
+//! node at the base is clamped.
+//!
+//! Model layout (documented choices where the paper is silent):
+//! * each doublet and each central microtubule is one beam of the annulus of Table 1, n_B
+//!   elements; links attach to the beam centrelines;
+//! * at every link station (every 87.5 nm) there are: nexin links between adjacent doublets
+//!   (a crossed pair of springs between this and the previous station, whose sliding stiffness
+//!   is the nexin value), a radial spoke from each doublet to the sheath, a link from each
+//!   doublet to the membrane, and links from each sheath point to both central microtubules;
+//!   link ends inside a beam element are interpolated linearly (C⁰) between its nodes;
+//! * membrane and sheath are rings of 9 point nodes at every beam-node station, joined by
+//!   circumferential springs and crossed diagonals sized so that the network has the surface
+//!   stiffness γ both axially and circumferentially and a small shear stiffness `γ w²/l²`
+//!   (lipid bilayers are nearly fluid in shear; the diagonals remove the twist mechanism);
+//! * external (fluid) forces given on the centreline stations are shared equally by the nine
+//!   membrane nodes of the station.
+
+use crate::config::{AxonemeConfig, DyneinForcing};
+use crate::element::Anchor;
+use crate::element::dynein::DyneinPair;
+use crate::error::{AxonemeError, Result};
+use crate::section::BeamSection;
+use crate::solver::{Bdf2, NewtonParameters, SolveReport};
+use crate::spline::CubicSpline;
+use crate::structure::{NodalLoad, Structure};
+use crate::units;
+use nalgebra::{Matrix3, Rotation3, Vector3};
+use std::f64::consts::PI;
+
+/// Load on one centreline station for the coming step, SI (see [`NodalLoad`] for the
+/// implicit resistance convention).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CentrelineLoad {
+    /// Force on the station (N), e.g. the fluid force on the cilium length it represents.
+    pub force: Vector3<f64>,
+    /// Linear resistance `R` (N·s/m): the force is `force - R (v - reference_velocity)`.
+    pub resistance: Matrix3<f64>,
+    /// Velocity at which `force` was evaluated (m/s).
+    pub reference_velocity: Vector3<f64>,
+}
+
+impl CentrelineLoad {
+    /// No load.
+    pub fn zero() -> Self {
+        CentrelineLoad {
+            force: Vector3::zeros(),
+            resistance: Matrix3::zeros(),
+            reference_velocity: Vector3::zeros(),
+        }
+    }
+}
+
+/// Number of outer doublets.
+pub const DOUBLETS: usize = 9;
+/// Number of microtubule beams (9 doublets + central pair).
+pub const MICROTUBULES: usize = 11;
+
+/// One axoneme: the assembled [`Structure`] and the bookkeeping to address it.
+#[derive(Debug)]
+pub struct Axoneme {
+    config: AxonemeConfig,
+    structure: Structure,
+    /// `beam_nodes[b][i]`: node of microtubule b (0..9 doublets, 9..11 central pair) at station i.
+    beam_nodes: Vec<Vec<usize>>,
+    /// `membrane_nodes[i][m]`.
+    membrane_nodes: Vec<Vec<usize>>,
+    /// `sheath_nodes[i][m]`.
+    sheath_nodes: Vec<Vec<usize>>,
+    section: BeamSection,
+    link_stations: Vec<f64>,
+}
+
+fn ring_angle(m: usize) -> f64 {
+    2.0 * PI * (m % DOUBLETS) as f64 / DOUBLETS as f64
+}
+
+impl Axoneme {
+    /// Build the axoneme of `config` in its straight reference state, clamped at the base.
+    pub fn new(config: &AxonemeConfig) -> Result<Self> {
+        config.validate()?;
+        let g = &config.geometry;
+        let n = config.elements_per_microtubule;
+        let le = g.length / n as f64;
+        let section = BeamSection::tube(
+            g.microtubule_outer_diameter,
+            g.microtubule_inner_diameter,
+            config.microtubule.bending_stiffness,
+            config.microtubule.poisson_ratio,
+            config.microtubule.shear_coefficient,
+        )?;
+        let r0 = 0.5 * g.doublet_circle_diameter;
+        let rm = 0.5 * g.cilium_diameter;
+        let rs = 0.5 * g.central_sheath_diameter;
+        let cp = 0.5 * g.central_pair_separation;
+        let mut s = Structure::new();
+        let mut beam_nodes = vec![Vec::with_capacity(n + 1); MICROTUBULES];
+        let mut membrane_nodes = Vec::with_capacity(n + 1);
+        let mut sheath_nodes = Vec::with_capacity(n + 1);
+        let pi_tube = PI / 4.0
+            * (g.microtubule_outer_diameter.powi(2) - g.microtubule_inner_diameter.powi(2));
+        let i_tube = PI / 64.0
+            * (g.microtubule_outer_diameter.powi(4) - g.microtubule_inner_diameter.powi(4));
+        let w_mem = 2.0 * rm * (PI / DOUBLETS as f64).sin();
+        let w_sh = 2.0 * rs * (PI / DOUBLETS as f64).sin();
+        for i in 0..=n {
+            let x = le * i as f64;
+            let trib = if i == 0 || i == n { 0.5 * le } else { le };
+            let rho = config.microtubule.density;
+            for (b, nodes) in beam_nodes.iter_mut().enumerate() {
+                let (y, z) = if b < DOUBLETS {
+                    let a = ring_angle(b);
+                    (r0 * a.cos(), r0 * a.sin())
+                } else if b == DOUBLETS {
+                    (0.0, cp)
+                } else {
+                    (0.0, -cp)
+                };
+                let node = s.add_frame_node(Vector3::new(x, y, z), Rotation3::identity())?;
+                s.set_mass(node, rho * pi_tube * trib, rho * 2.0 * i_tube * trib)?;
+                nodes.push(node);
+            }
+            let mut ring = |radius: f64, w: f64| -> Result<Vec<usize>> {
+                (0..DOUBLETS)
+                    .map(|m| {
+                        let a = ring_angle(m);
+                        let node = s.add_point_node(Vector3::new(x, radius * a.cos(), radius * a.sin()))?;
+                        s.set_mass(node, config.surfaces.areal_density * w * trib, 0.0)?;
+                        Ok(node)
+                    })
+                    .collect()
+            };
+            membrane_nodes.push(ring(rm, w_mem)?);
+            sheath_nodes.push(ring(rs, w_sh)?);
+        }
+        // Clamp the base.
+        for b in &beam_nodes {
+            s.clamp(b[0])?;
+        }
+        for node in membrane_nodes[0].iter().chain(&sheath_nodes[0]) {
+            s.clamp(*node)?;
+        }
+        // Beams.
+        for b in &beam_nodes {
+            for i in 0..n {
+                s.add_beam(b[i], b[i + 1], &section, config.shear_correction)?;
+            }
+        }
+        // Link stations.
+        let spacing = config.links.spacing;
+        let count = (g.length / spacing * (1.0 + 1e-12)).floor() as usize;
+        let link_stations: Vec<f64> = (1..=count).map(|j| j as f64 * spacing).collect();
+        let locate = |sarc: f64| -> (usize, f64) {
+            let e = ((sarc / le).floor() as usize).min(n - 1);
+            (e, (sarc / le - e as f64).clamp(0.0, 1.0))
+        };
+        let on = |nodes: &Vec<usize>, sarc: f64| -> Anchor {
+            let (e, xi) = locate(sarc);
+            Anchor::between(nodes[e], nodes[e + 1], xi)
+        };
+        let ring_at = |rings: &Vec<Vec<usize>>, m: usize, sarc: f64| -> Anchor {
+            let (e, xi) = locate(sarc);
+            Anchor::between(rings[e][m], rings[e + 1][m], xi)
+        };
+        let chord = 2.0 * r0 * (PI / DOUBLETS as f64).sin();
+        let links = &config.links;
+        let mut prev = 0.0;
+        for &sj in &link_stations {
+            let ds = sj - prev;
+            let c = ds / (ds * ds + chord * chord).sqrt();
+            let k_diag = links.nexin / (2.0 * c * c);
+            for m in 0..DOUBLETS {
+                let a = &beam_nodes[m];
+                let b = &beam_nodes[(m + 1) % DOUBLETS];
+                s.add_spring(on(a, prev), on(b, sj), k_diag)?;
+                s.add_spring(on(a, sj), on(b, prev), k_diag)?;
+                s.add_spring(on(a, sj), ring_at(&sheath_nodes, m, sj), links.radial_spoke)?;
+                s.add_spring(on(a, sj), ring_at(&membrane_nodes, m, sj), links.membrane_link)?;
+                for c in [DOUBLETS, DOUBLETS + 1] {
+                    s.add_spring(ring_at(&sheath_nodes, m, sj), on(&beam_nodes[c], sj), links.central_pair_link)?;
+                }
+            }
+            prev = sj;
+        }
+        // Membrane and sheath networks.
+        for (rings, gamma, w) in [
+            (&membrane_nodes, config.surfaces.membrane, w_mem),
+            (&sheath_nodes, config.surfaces.central_sheath, w_sh),
+        ] {
+            for i in 1..=n {
+                let trib = if i == n { 0.5 * le } else { le };
+                let d2 = w * w + le * le;
+                let k_circ = gamma * trib / w;
+                let k_diag = gamma * d2 * w / (2.0 * le * le * le);
+                for m in 0..DOUBLETS {
+                    let m1 = (m + 1) % DOUBLETS;
+                    s.add_spring(Anchor::at(rings[i][m]), Anchor::at(rings[i][m1]), k_circ)?;
+                    s.add_spring(Anchor::at(rings[i - 1][m]), Anchor::at(rings[i][m1]), k_diag)?;
+                    s.add_spring(Anchor::at(rings[i - 1][m1]), Anchor::at(rings[i][m]), k_diag)?;
+                }
+            }
+        }
+        // Dynein stations.
+        for (j, &sj) in link_stations.iter().enumerate() {
+            let trib = if j + 1 == link_stations.len() && (sj - g.length).abs() < 1e-6 * spacing {
+                0.5 * spacing
+            } else {
+                spacing
+            };
+            for m in 0..DOUBLETS {
+                s.add_dynein(DyneinPair {
+                    a: on(&beam_nodes[m], sj),
+                    b: on(&beam_nodes[(m + 1) % DOUBLETS], sj),
+                    pair: m,
+                    arc_length: sj / units::LENGTH,
+                    tributary_length: trib / units::LENGTH,
+                });
+            }
+        }
+        Ok(Axoneme {
+            config: *config,
+            structure: s,
+            beam_nodes,
+            membrane_nodes,
+            sheath_nodes,
+            section,
+            link_stations,
+        })
+    }
+
+    /// The configuration it was built from.
+    pub fn config(&self) -> &AxonemeConfig {
+        &self.config
+    }
+
+    /// Section rigidities of one microtubule (SI).
+    pub fn microtubule_section(&self) -> &BeamSection {
+        &self.section
+    }
+
+    /// The assembled structure.
+    pub fn structure(&self) -> &Structure {
+        &self.structure
+    }
+
+    /// The assembled structure, mutable (to apply nodal loads directly or step it).
+    pub fn structure_mut(&mut self) -> &mut Structure {
+        &mut self.structure
+    }
+
+    /// Number of centreline stations, n_B + 1 (base first).
+    pub fn station_count(&self) -> usize {
+        self.config.elements_per_microtubule + 1
+    }
+
+    /// Arc lengths of the link and dynein stations (m).
+    pub fn link_stations(&self) -> &[f64] {
+        &self.link_stations
+    }
+
+    /// Node of microtubule `b` (0..9 doublets, 9 and 10 the central pair) at station `i`.
+    pub fn beam_node(&self, b: usize, i: usize) -> Option<usize> {
+        self.beam_nodes.get(b).and_then(|v| v.get(i)).copied()
+    }
+
+    /// Membrane node of doublet angle `m` at station `i`.
+    pub fn membrane_node(&self, i: usize, m: usize) -> Option<usize> {
+        self.membrane_nodes.get(i).and_then(|v| v.get(m)).copied()
+    }
+
+    /// Central sheath node of angle `m` at station `i`.
+    pub fn sheath_node(&self, i: usize, m: usize) -> Option<usize> {
+        self.sheath_nodes.get(i).and_then(|v| v.get(m)).copied()
+    }
+
+    /// Set the dynein forcing of eq. 12 (nine waves, each with n_B + 1 spline coefficients).
+    pub fn set_dynein(&mut self, forcing: &DyneinForcing) -> Result<()> {
+        if forcing.waves.len() != DOUBLETS {
+            return Err(AxonemeError::LengthMismatch {
+                name: "waves",
+                expected: DOUBLETS,
+                actual: forcing.waves.len(),
+            });
+        }
+        if !forcing.angular_frequency.is_finite() {
+            return Err(AxonemeError::InvalidParameter {
+                name: "angular_frequency",
+                value: forcing.angular_frequency,
+                reason: "must be finite",
+            });
+        }
+        let n = self.station_count();
+        let le = self.config.geometry.length / (n - 1) as f64;
+        let knots: Vec<f64> = (0..n).map(|i| i as f64 * le).collect();
+        let mut splines = Vec::with_capacity(DOUBLETS);
+        for w in &forcing.waves {
+            if w.amplitude.len() != n {
+                return Err(AxonemeError::LengthMismatch {
+                    name: "amplitude",
+                    expected: n,
+                    actual: w.amplitude.len(),
+                });
+            }
+            for v in w.amplitude.iter().chain([&w.wavenumber, &w.phase]) {
+                if !v.is_finite() {
+                    return Err(AxonemeError::InvalidParameter {
+                        name: "dynein wave",
+                        value: *v,
+                        reason: "must be finite",
+                    });
+                }
+            }
+            splines.push(
+                CubicSpline::natural(&knots, &w.amplitude).ok_or(AxonemeError::InvalidParameter {
+                    name: "amplitude",
+                    value: n as f64,
+                    reason: "needs at least two spline coefficients",
+                })?,
+            );
+        }
+        let s = &mut self.structure;
+        s.drive_frequency = forcing.angular_frequency * units::TIME;
+        let stations: Vec<(usize, f64)> =
+            s.dyneins().iter().map(|d| (d.pair, d.arc_length * units::LENGTH)).collect();
+        for ((pair, sarc), drive) in stations.into_iter().zip(s.drive.iter_mut()) {
+            let w = &forcing.waves[pair];
+            drive.amplitude = splines[pair].eval(sarc) / units::FORCE_PER_LENGTH;
+            drive.wavenumber = w.wavenumber / units::WAVENUMBER;
+            drive.phase = w.phase;
+        }
+        Ok(())
+    }
+
+    /// Set the loads on the n_B + 1 centreline stations (base first; the base entry acts on
+    /// clamped nodes and is ignored). Each station's load is shared by its 9 membrane nodes.
+    pub fn set_centreline_loads(&mut self, loads: &[CentrelineLoad]) -> Result<()> {
+        let n = self.station_count();
+        if loads.len() != n {
+            return Err(AxonemeError::LengthMismatch {
+                name: "centreline loads",
+                expected: n,
+                actual: loads.len(),
+            });
+        }
+        let share = 1.0 / DOUBLETS as f64;
+        for (i, l) in loads.iter().enumerate() {
+            for m in 0..DOUBLETS {
+                let node = self.membrane_nodes[i][m];
+                self.structure.set_load(
+                    node,
+                    NodalLoad {
+                        force: l.force * share,
+                        moment: Vector3::zeros(),
+                        resistance: l.resistance * share,
+                        reference_velocity: l.reference_velocity,
+                    },
+                )?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Centreline positions (m), n_B + 1 stations from the base: the average of the eleven
+    /// microtubule nodes of each station (the paper's `F`, Section 3.4).
+    pub fn centreline(&self) -> Vec<Vector3<f64>> {
+        (0..self.station_count())
+            .map(|i| {
+                self.beam_nodes.iter().map(|b| self.structure.position(b[i])).sum::<Vector3<f64>>()
+                    / MICROTUBULES as f64
+            })
+            .collect()
+    }
+
+    /// Centreline velocities (m/s), same stations and averaging as [`Axoneme::centreline`].
+    pub fn centreline_velocity(&self) -> Vec<Vector3<f64>> {
+        (0..self.station_count())
+            .map(|i| {
+                self.beam_nodes.iter().map(|b| self.structure.velocity(b[i])).sum::<Vector3<f64>>()
+                    / MICROTUBULES as f64
+            })
+            .collect()
+    }
+
+    /// Static equilibrium under the current loads with the dynein forces frozen at `time` (s).
+    pub fn solve_static(&mut self, time: f64, load_steps: usize, newton: &NewtonParameters) -> Result<SolveReport> {
+        self.structure.solve_static(time, load_steps, newton)
+    }
+
+    /// One implicit step from `time` by `step` (s) with `integrator`.
+    pub fn step(&mut self, integrator: &mut Bdf2, time: f64, step: f64) -> Result<SolveReport> {
+        integrator.step(&mut self.structure, time, step)
+    }
+}
