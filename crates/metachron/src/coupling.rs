@@ -159,6 +159,11 @@ impl Stopwatch {
         self.last
     }
 
+    /// Restarts the lap without charging the time since the last one (after a pause).
+    pub fn resume(&mut self) {
+        self.last = Instant::now();
+    }
+
     /// Clears all buckets and restarts.
     pub fn reset(&mut self) {
         self.buckets.iter_mut().for_each(|b| *b = Duration::ZERO);
@@ -715,6 +720,11 @@ impl CoupledSystem {
                 .map_err(|e| self.slave_error(t, i, e))?;
         }
         Ok(())
+    }
+
+    /// Resumes the wall-time accounting after a pause (nothing charged for the pause).
+    pub fn resume_clock(&mut self) {
+        self.clock.resume();
     }
 
     /// Charges the time since the last lap to the master (call at the end of a step loop).

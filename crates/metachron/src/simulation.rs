@@ -48,6 +48,8 @@ pub struct Simulation {
     algorithm: Box<dyn CouplingAlgorithm>,
     setup: Duration,
     warnings: Vec<String>,
+    /// Next communication point of [`Simulation::time_steps`], once initialized.
+    next_point: Option<u64>,
 }
 
 impl Simulation {
@@ -99,6 +101,7 @@ impl Simulation {
             algorithm,
             setup: started.elapsed(),
             warnings,
+            next_point: None,
         })
     }
 
@@ -206,6 +209,69 @@ impl Simulation {
         (summary, error)
     }
 
+    /// Advances `n` more communication steps without recording (initializing first if needed)
+    /// and returns the wall time they took: for benchmarks.
+    pub fn time_steps(&mut self, n: u64) -> Result<Duration, RunError> {
+        let file = self.scenario.file.clone();
+        let coupling = |source| RunError::Coupling {
+            file: file.clone(),
+            source,
+        };
+        let first = match self.next_point {
+            Some(k) => k,
+            None => {
+                self.prepare().map_err(coupling)?;
+                0
+            }
+        };
+        let s = &self.scenario;
+        let halve = (s.coupling.on_discard == OnDiscard::Halve).then_some(s.coupling.min_step);
+        self.system.resume_clock();
+        let started = Instant::now();
+        for k in first..first + n {
+            self.system
+                .advance_interval(
+                    self.algorithm.as_mut(),
+                    s.time_at(k),
+                    s.time_at(k + 1),
+                    halve,
+                )
+                .map_err(coupling)?;
+        }
+        self.system.charge_master();
+        self.next_point = Some(first + n);
+        Ok(started.elapsed())
+    }
+
+    /// Master seconds, total seconds (master and FMU calls) and accepted steps of the step
+    /// loop so far.
+    pub fn overhead(&self) -> (f64, f64, u64) {
+        let clock = self.system.stopwatch();
+        let master = seconds(clock.master());
+        let fmus: f64 = (0..self.system.len())
+            .map(|i| seconds(clock.instance(i)))
+            .sum();
+        (master, master + fmus, self.system.counters().steps)
+    }
+
+    /// Checks rollback support, tells the slaves, initializes and does the initial exchange.
+    fn prepare(&mut self) -> Result<(), CouplingError> {
+        let s = &self.scenario;
+        let halve = s.coupling.on_discard == OnDiscard::Halve;
+        if halve {
+            self.system
+                .require_rollback("coupling.on_discard = \"halve\"")?;
+        }
+        if self.algorithm.needs_rollback() {
+            self.system
+                .require_rollback("coupling.algorithm = \"aitken\"")?;
+        }
+        self.system
+            .set_rollback_possible(halve || self.algorithm.needs_rollback());
+        self.system
+            .initialize(s.start_time, s.stop_time, &self.plan)
+    }
+
     fn run_loop(
         &mut self,
         recorder: &mut Option<&mut CsvRecorder>,
@@ -218,22 +284,9 @@ impl Simulation {
             file: file.clone(),
             source,
         };
+        self.prepare().map_err(coupling)?;
+        let s = &self.scenario;
         let halve = (s.coupling.on_discard == OnDiscard::Halve).then_some(s.coupling.min_step);
-        if halve.is_some() {
-            self.system
-                .require_rollback("coupling.on_discard = \"halve\"")
-                .map_err(coupling)?;
-        }
-        if self.algorithm.needs_rollback() {
-            self.system
-                .require_rollback("coupling.algorithm = \"aitken\"")
-                .map_err(coupling)?;
-        }
-        self.system
-            .set_rollback_possible(halve.is_some() || self.algorithm.needs_rollback());
-        self.system
-            .initialize(s.start_time, s.stop_time, &self.plan)
-            .map_err(coupling)?;
         let n = s.communication_points();
         let every = s.output.every;
         let interval = Duration::from_secs_f64(s.output.progress_interval);

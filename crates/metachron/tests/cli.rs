@@ -1,0 +1,142 @@
+//! `metachron run` end to end: the example scenario, the embedded default, and a failing run.
+
+mod common;
+
+use std::process::Command;
+
+fn metachron() -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_metachron"));
+    c.current_dir(common::repo_root());
+    c
+}
+
+#[test]
+fn run_writes_results_summary_and_ssp() {
+    common::fmu("Oscillator");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("od");
+    let status = metachron()
+        .args(["run", "examples/scenarios/oscillator-damper.toml", "--out"])
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let (header, rows) = common::read_csv(&out.join("results.csv"));
+    assert_eq!(header, ["time", "oscillator.x", "oscillator.v", "damper.F"]);
+    assert_eq!(rows.len(), 10_001);
+    assert_eq!(rows[0], [0.0, 1.0, 0.0, -0.0]);
+    let last = &rows[10_000];
+    assert_eq!(last[0], 10.0);
+    let (x, _) = common::exact(10.0);
+    assert!((last[1] - x).abs() < 4e-4, "x(10) = {} vs {x}", last[1]);
+
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["completed"], true);
+    assert_eq!(summary["steps"], 10_000);
+    assert_eq!(summary["rejected_steps"], 0);
+    assert_eq!(summary["iterations"], 10_000);
+    assert_eq!(summary["algorithm"], "gauss-seidel");
+    assert_eq!(summary["instances"][0]["instance"], "oscillator");
+    assert!(summary["master_seconds"].as_f64().unwrap() > 0.0);
+
+    let ssp = zip::ZipArchive::new(std::fs::File::open(out.join("system.ssp")).unwrap()).unwrap();
+    let mut names: Vec<String> = ssp.file_names().map(|n| n.unwrap().into_owned()).collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "SystemStructure.ssd",
+            "resources/Damper.fmu",
+            "resources/Oscillator.fmu"
+        ]
+    );
+}
+
+#[test]
+fn run_without_scenario_uses_the_embedded_default() {
+    common::fmu("Oscillator");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("default");
+    let output = metachron()
+        .args(["run", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(
+        summary.contains("\"scenario\": \"oscillator-damper\""),
+        "{summary}"
+    );
+    assert!(summary.contains("\"steps\": 20000"), "{summary}");
+}
+
+/// A damper of c = 5000 N.s/m lagged explicitly over steps of 1 ms (c h / m = 5) makes
+/// Gauss-Seidel unstable: the values overflow within a second (the stiff-drag problem of
+/// issue 3). The run stops naming time, instance and variable, and keeps the rows before.
+/// Aitken-relaxed strong coupling runs the same scenario to the end.
+#[test]
+fn an_unstable_run_stops_keeping_rows_and_aitken_survives_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("stiff.toml");
+    std::fs::write(
+        &scenario,
+        common::pair_scenario("gauss-seidel", 1e-3, 1.0, "").replace("c = 0.5", "c = 5000.0"),
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let output = metachron()
+        .arg("run")
+        .arg(&scenario)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!output.status.success(), "{stderr}");
+    assert!(stderr.contains("metachron: error: "), "{stderr}");
+    assert!(
+        stderr.contains("stiff.toml: t = "),
+        "names the scenario and the time: {stderr}"
+    );
+    assert!(
+        stderr.contains("is inf") || stderr.contains("is NaN") || stderr.contains("is -inf"),
+        "{stderr}"
+    );
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(summary.contains("\"completed\": false"), "{summary}");
+    let (_, rows) = common::read_csv(&out.join("results.csv"));
+    assert!(
+        rows.len() > 100 && rows.len() < 1000,
+        "rows before the failure are kept: {}",
+        rows.len()
+    );
+
+    std::fs::write(
+        &scenario,
+        common::pair_scenario("aitken", 1e-3, 1.0, "").replace("c = 0.5", "c = 5000.0"),
+    )
+    .unwrap();
+    let output = metachron()
+        .arg("run")
+        .arg(&scenario)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let (_, rows) = common::read_csv(&out.join("results.csv"));
+    assert_eq!(rows.len(), 1001);
+    // Overdamped: x creeps towards 0 with time constant c / k = 1250 s.
+    let x = rows[1000][1];
+    assert!(x > 0.99 && x < 1.0, "x(1) = {x}");
+}
