@@ -132,9 +132,16 @@ impl<L: Location> Field<L> {
     }
     /// First non-finite entry, if any.
     pub fn first_non_finite(&self) -> Option<[usize; 3]> {
+        const CHUNK: usize = 4096;
         self.data
-            .par_iter()
-            .position_first(|v| !v.is_finite())
+            .par_chunks(CHUNK)
+            .enumerate()
+            .find_map_first(|(c, chunk)| {
+                chunk
+                    .iter()
+                    .position(|v| !v.is_finite())
+                    .map(|p| c * CHUNK + p)
+            })
             .map(|n| self.unravel(n))
     }
     /// Error if an entry is NaN or infinite.

@@ -229,6 +229,10 @@ pub struct AslModel {
     /// Whether a previous step exists (for the eq. 15 extrapolations).
     pub(crate) history: bool,
     pub(crate) stress: Option<ViscoelasticStress>,
+    /// $\nabla_h\cdot\tau^n$ \[Pa/m\], kept from the previous step.
+    pub(crate) polymer_force: VectorField,
+    /// Whether `polymer_force` matches the current stress.
+    pub(crate) polymer_force_valid: bool,
     /// Gauge boundary values of `a_y`, `a_z` at the bottom wall and at the lid, level n.
     pub(crate) bottom_gauge: [Vec<f64>; 2],
     pub(crate) lid_gauge: [Vec<f64>; 2],
@@ -283,6 +287,8 @@ impl AslModel {
             convection_old: VectorField::zeros(&grid),
             history: false,
             stress,
+            polymer_force: VectorField::zeros(&grid),
+            polymer_force_valid: false,
             bottom_gauge: [vec![0.0; plane], vec![0.0; plane]],
             lid_gauge: [vec![0.0; plane], vec![0.0; plane]],
             imposed: Vec::new(),
@@ -331,6 +337,7 @@ impl AslModel {
     }
     /// Mutable access to the stress (initial conditions).
     pub fn stress_mut(&mut self) -> Option<&mut ViscoelasticStress> {
+        self.polymer_force_valid = false;
         self.stress.as_mut()
     }
     /// Viscosity \[Pa s\] of each cell along x.

@@ -4,8 +4,9 @@
 //! 1. imposed face velocities are written into $\vec v^n$, $\vec a^n$ (overset coupling);
 //! 2. CFL check on $\vec v^n$;
 //! 3. the viscoelastic stress is advanced with the extrapolated velocity
-//!    $\vec v^{n+1/2} = \tfrac32\vec v^n - \tfrac12\vec v^{n-1}$, giving
-//!    $\tau^{n+1/2} = \tfrac12(\tau^n + \tau^{n+1})$;
+//!    $\vec v^{n+1/2} = \tfrac32\vec v^n - \tfrac12\vec v^{n-1}$; the momentum source is
+//!    $\nabla\cdot\tau^{n+1/2} = \tfrac12(\nabla\cdot\tau^n + \nabla\cdot\tau^{n+1})$ (the first
+//!    term kept from the previous step);
 //! 4. Crank-Nicolson for the gauge velocity,
 //!    $\rho(\vec a^{n+1}-\vec a^n)/\Delta t + \rho\,[\tfrac32 N^n - \tfrac12 N^{n-1}]
 //!    = \tfrac12 L_\mu(\vec a^n + \vec a^{n+1}) + \nabla\cdot\tau^{n+1/2} + \vec f$,
@@ -202,6 +203,7 @@ impl Simulation {
             + v(&m.velocity_old)
             + v(&m.gauge)
             + v(&m.convection_old)
+            + v(&m.polymer_force)
             + s(&m.phi)
             + s(&m.phi_old)
             + s(&m.lap_phi)
@@ -248,15 +250,18 @@ impl Simulation {
         // Viscoelastic stress: tau^{n+1/2} = (tau^n + tau^{n+1}) / 2.
         let top_is_traction = matches!(p.top, TopBoundary::AirShear { .. });
         if let Some(stress) = m.stress.as_mut() {
-            s.polymer.fill(0.0);
-            stress.add_divergence(g, 0.5, !top_is_traction, &mut s.polymer);
+            if !m.polymer_force_valid {
+                m.polymer_force.fill(0.0);
+                stress.add_divergence(g, 1.0, !top_is_traction, &mut m.polymer_force);
+            }
             s.rhs.copy_from(&m.velocity);
             if m.history {
                 s.rhs.axpy(-0.5, &m.velocity_old);
                 s.rhs.axpy(0.5, &m.velocity);
             }
             stress.advance(g, &s.rhs, dt, t1)?;
-            stress.add_divergence(g, 0.5, !top_is_traction, &mut s.polymer);
+            s.polymer.fill(0.0);
+            stress.add_divergence(g, 1.0, !top_is_traction, &mut s.polymer);
         }
 
         // Crank-Nicolson operators for this dt (cached).
@@ -275,7 +280,8 @@ impl Simulation {
         let fb = p.body_force;
         let c = dt / rho;
         {
-            let (conv, conv_old, pol) = (&s.convection, &m.convection_old, &s.polymer);
+            let (conv, conv_old) = (&s.convection, &m.convection_old);
+            let (pol, pol_old) = (&s.polymer, &m.polymer_force);
             s.viscous_normal.apply(g, &m.gauge.x, &mut s.rhs.x);
             combine(s.rhs.x.data_mut(), m.gauge.x.data(), h, |n| {
                 let f = n / plane;
@@ -287,7 +293,7 @@ impl Simulation {
                     e -= dt * (w_new * conv.x.data()[n] + w_old * conv_old.x.data()[n]);
                 }
                 if polymer_on {
-                    e += c * pol.x.data()[n];
+                    e += 0.5 * c * (pol.x.data()[n] + pol_old.x.data()[n]);
                 }
                 if let Some(b) = body {
                     e += c * b.x.data()[n];
@@ -303,7 +309,7 @@ impl Simulation {
                     e -= dt * (w_new * conv.y.data()[n] + w_old * conv_old.y.data()[n]);
                 }
                 if polymer_on {
-                    e += c * pol.y.data()[n];
+                    e += 0.5 * c * (pol.y.data()[n] + pol_old.y.data()[n]);
                 }
                 if let Some(b) = body {
                     e += c * b.y.data()[n];
@@ -317,7 +323,7 @@ impl Simulation {
                     e -= dt * (w_new * conv.z.data()[n] + w_old * conv_old.z.data()[n]);
                 }
                 if polymer_on {
-                    e += c * pol.z.data()[n];
+                    e += 0.5 * c * (pol.z.data()[n] + pol_old.z.data()[n]);
                 }
                 if let Some(b) = body {
                     e += c * b.z.data()[n];
@@ -428,6 +434,10 @@ impl Simulation {
         std::mem::swap(&mut m.lap_phi, &mut s.divergence);
         if convect {
             std::mem::swap(&mut m.convection_old, &mut s.convection);
+        }
+        if polymer_on {
+            std::mem::swap(&mut m.polymer_force, &mut s.polymer);
+            m.polymer_force_valid = true;
         }
         std::mem::swap(&mut m.bottom_gauge, &mut s.new_bottom);
         std::mem::swap(&mut m.lid_gauge, &mut s.new_lid);

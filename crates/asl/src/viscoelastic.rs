@@ -8,8 +8,10 @@
 //! the elastic modulus $G = \mu_p/\lambda$, i.e. the standard UCM model with polymer viscosity
 //! $\mu_p$, which is what is solved here (steady shear stress $\mu_p\dot\gamma$).
 //!
-//! Time integration (one call of [`ViscoelasticStress::advance`]): Strang splitting
-//! `S(dt/2) A(dt) S(dt/2)`.
+//! Time integration: splitting into a source step `S` and an advection step `A`, applied as
+//! `S(dt) A(dt)` and `A'(dt) S(dt)` on alternate calls of [`ViscoelasticStress::advance`]
+//! (`A'` sweeps the directions in reverse order), so two consecutive steps form a symmetric,
+//! second-order (Strang) composition with one source evaluation per step.
 //! * `A`: advection $\tau_t + (\vec v\cdot\nabla)\tau = 0$ by LeVeque's wave-propagation method
 //!   for the advective form (LeVeque 2002, Section 9.5), one dimension at a time with face
 //!   velocities of the staggered grid as wave speeds, high-resolution corrections with a
@@ -70,6 +72,23 @@ pub enum Limiter {
 }
 
 impl Limiter {
+    /// The limited wave $\phi(\theta)\,W$ with $\theta = W_{\text{upwind}}/W$, in a
+    /// division-free form (zero when the waves differ in sign).
+    #[inline(always)]
+    pub fn limited_wave(self, w: f64, upwind: f64) -> f64 {
+        if w * upwind <= 0.0 {
+            return 0.0;
+        }
+        let (a, b) = (w.abs(), upwind.abs());
+        match self {
+            Limiter::Upwind => 0.0,
+            Limiter::Minmod => w.signum() * a.min(b),
+            Limiter::Superbee => w.signum() * (2.0 * a).min(b).max(a.min(2.0 * b)),
+            Limiter::VanLeer => 2.0 * w * upwind / (w + upwind),
+            Limiter::MonotonizedCentral => w.signum() * (0.5 * (a + b)).min(2.0 * a).min(2.0 * b),
+        }
+    }
+
     /// Limiter function $\phi(\theta)$.
     #[inline]
     pub fn phi(self, t: f64) -> f64 {
@@ -110,22 +129,51 @@ fn wave_kernel(
     limiter: Limiter,
     out: &mut [f64],
 ) {
+    let nu = [nu_cell, nu_l, nu_r];
+    // One monomorphised loop per limiter.
+    match limiter {
+        Limiter::Upwind => wave_line(q, s_l, s_r, nu, out, |_, _| 0.0),
+        Limiter::Minmod => wave_line(q, s_l, s_r, nu, out, |w, u| {
+            Limiter::Minmod.limited_wave(w, u)
+        }),
+        Limiter::Superbee => wave_line(q, s_l, s_r, nu, out, |w, u| {
+            Limiter::Superbee.limited_wave(w, u)
+        }),
+        Limiter::VanLeer => wave_line(q, s_l, s_r, nu, out, |w, u| {
+            Limiter::VanLeer.limited_wave(w, u)
+        }),
+        Limiter::MonotonizedCentral => wave_line(q, s_l, s_r, nu, out, |w, u| {
+            Limiter::MonotonizedCentral.limited_wave(w, u)
+        }),
+    }
+}
+
+/// [`wave_kernel`] for one limiter, given as the limited wave $\phi(\theta) W$ as a function
+/// of the wave $W$ and the upwind wave (division-free form of LeVeque's limiters).
+#[inline(always)]
+fn wave_line(
+    q: [&[f64]; 5],
+    s_l: &[f64],
+    s_r: &[f64],
+    [nu_cell, nu_l, nu_r]: [f64; 3],
+    out: &mut [f64],
+    limited: impl Fn(f64, f64) -> f64,
+) {
+    let n = out.len();
+    let (q0s, q1s, q2s, q3s, q4s) = (&q[0][..n], &q[1][..n], &q[2][..n], &q[3][..n], &q[4][..n]);
+    let (s_l, s_r) = (&s_l[..n], &s_r[..n]);
     let corr = |s: f64, w: f64, w_up: f64, nu: f64| -> f64 {
-        if w == 0.0 {
-            0.0
-        } else {
-            let a = s.abs();
-            0.5 * a * (1.0 - nu * a) * limiter.phi(w_up / w) * w
-        }
+        let a = s.abs();
+        0.5 * a * (1.0 - nu * a) * limited(w, w_up)
     };
-    for e in 0..out.len() {
-        let (qmm, qm, q0, qp, qpp) = (q[0][e], q[1][e], q[2][e], q[3][e], q[4][e]);
+    for e in 0..n {
+        let (qmm, qm, q0, qp, qpp) = (q0s[e], q1s[e], q2s[e], q3s[e], q4s[e]);
         let (wl, wr) = (q0 - qm, qp - q0);
         let (sl, sr) = (s_l[e], s_r[e]);
         let fluct = sl.max(0.0) * wl + sr.min(0.0) * wr;
         let fl = corr(sl, wl, if sl >= 0.0 { qm - qmm } else { wr }, nu_l);
         let fr = corr(sr, wr, if sr >= 0.0 { wl } else { qpp - qp }, nu_r);
-        out[e] = q0 - nu_cell * fluct - nu_cell * (fr - fl);
+        out[e] = q0 - nu_cell * (fluct + fr - fl);
     }
 }
 
@@ -258,12 +306,11 @@ fn upper_convected(l: &[[f64; 3]; 3], t: [f64; 6]) -> [f64; 6] {
 
 /// One source step of length `h` for one cell (see the module documentation).
 #[inline]
-fn source_step(tau: [f64; 6], l: &[[f64; 3]; 3], mu_p: f64, lambda: f64, h: f64) -> [f64; 6] {
+fn source_step(tau: [f64; 6], l: &[[f64; 3]; 3], mu_p: f64, e: f64, h: f64) -> [f64; 6] {
     let d = pack(std::array::from_fn(|a| {
         std::array::from_fn(|b| 0.5 * (l[a][b] + l[b][a]))
     }));
     let target: [f64; 6] = std::array::from_fn(|c| 2.0 * mu_p * d[c]);
-    let e = (-0.5 * h / lambda).exp();
     let relax =
         |t: [f64; 6]| -> [f64; 6] { std::array::from_fn(|c| target[c] + (t[c] - target[c]) * e) };
     let t = relax(tau);
@@ -354,12 +401,13 @@ impl ViscoelasticStress {
         dt: f64,
         time: f64,
     ) -> Result<(), AslError> {
-        self.source(grid, v, 0.5 * dt);
-        let order: [usize; 3] = if self.reverse_sweeps {
-            [2, 1, 0]
-        } else {
-            [0, 1, 2]
-        };
+        // S(dt) A(dt) on even calls, A'(dt) S(dt) with reversed sweeps on odd calls: the pair
+        // is symmetric (Strang) at the cost of one source step per call.
+        let reverse = self.reverse_sweeps;
+        if !reverse {
+            self.source(grid, v, dt);
+        }
+        let order: [usize; 3] = if reverse { [2, 1, 0] } else { [0, 1, 2] };
         for dir in order {
             for c in 0..6 {
                 match dir {
@@ -370,8 +418,10 @@ impl ViscoelasticStress {
                 std::mem::swap(&mut self.stress.components[c], &mut self.scratch);
             }
         }
-        self.reverse_sweeps = !self.reverse_sweeps;
-        self.source(grid, v, 0.5 * dt);
+        if reverse {
+            self.source(grid, v, dt);
+        }
+        self.reverse_sweeps = !reverse;
         self.check(time)
     }
 
@@ -379,6 +429,8 @@ impl ViscoelasticStress {
         let (ny, nz) = (grid.ny(), grid.nz());
         let pl = ny * nz;
         let (mu_p, lambda) = (self.params.polymer_viscosity, self.params.relaxation_time);
+        // Relaxation factor of the two half-steps around the upper-convected step.
+        let decay = (-0.5 * h / lambda).exp();
         let off = self.offset;
         let [c0, c1, c2, c3, c4, c5] = &mut self.stress.components;
         c0.data_mut()
@@ -396,7 +448,7 @@ impl ViscoelasticStress {
                         let n = j * nz + k;
                         let l = stencil.at(j, k);
                         let t =
-                            source_step([a[n], b[n], c[n], d[n], e[n], f[n]], &l, mu_p, lambda, h);
+                            source_step([a[n], b[n], c[n], d[n], e[n], f[n]], &l, mu_p, decay, h);
                         a[n] = t[0];
                         b[n] = t[1];
                         c[n] = t[2];
@@ -555,58 +607,61 @@ impl ViscoelasticStress {
             });
     }
 
-    /// Non-finite values and positive-definiteness of the conformation $c = I + \tau/G$.
+    /// Non-finite values and positive-definiteness of the conformation $c = I + \tau/G$
+    /// (leading principal minors), in one pass over x-planes.
     fn check(&self, time: f64) -> Result<(), AslError> {
-        for (c, name) in self.stress.components.iter().zip([
+        const NAMES: [&str; 6] = [
             "stress_xx",
             "stress_xy",
             "stress_xz",
             "stress_yy",
             "stress_yz",
             "stress_zz",
-        ]) {
-            if let Some(mut cell) = c.first_non_finite() {
-                cell[0] += self.offset;
-                return Err(AslError::NonFinite {
-                    time,
-                    cell,
-                    variable: name,
-                });
-            }
-        }
-        let g = self.params.modulus();
+        ];
+        let ig = 1.0 / self.params.modulus();
         let comps = &self.stress.components;
-        let n_total = comps[0].data().len();
-        let failure = (0..n_total).into_par_iter().find_map_first(|n| {
-            let t: [f64; 6] = std::array::from_fn(|c| comps[c].data()[n] / g);
-            let c = unpack(t);
-            let (a, b, cc) = (1.0 + c[0][0], 1.0 + c[1][1], 1.0 + c[2][2]);
-            let (d, e, f) = (c[0][1], c[0][2], c[1][2]);
-            let m1 = a;
-            let m2 = a * b - d * d;
-            let m3 = a * (b * cc - f * f) - d * (d * cc - f * e) + e * (d * f - b * e);
-            if m1 <= 0.0 {
-                Some((n, 1, m1))
-            } else if m2 <= 0.0 {
-                Some((n, 2, m2))
-            } else if m3 <= 0.0 {
-                Some((n, 3, m3))
-            } else {
-                None
+        let pl = comps[0].plane_len();
+        let nm = comps[0].shape()[0];
+        let failure = (0..nm).into_par_iter().find_map_first(|il| {
+            let p: [&[f64]; 6] = std::array::from_fn(|c| comps[c].plane(il));
+            for n in 0..pl {
+                for c in 0..6 {
+                    if !p[c][n].is_finite() {
+                        return Some((il * pl + n, Err(NAMES[c])));
+                    }
+                }
+                let (a, b, cc) = (1.0 + p[0][n] * ig, 1.0 + p[3][n] * ig, 1.0 + p[5][n] * ig);
+                let (d, e, f) = (p[1][n] * ig, p[2][n] * ig, p[4][n] * ig);
+                let m1 = a;
+                let m2 = a * b - d * d;
+                let m3 = a * (b * cc - f * f) - d * (d * cc - f * e) + e * (d * f - b * e);
+                for (k, m) in [m1, m2, m3].into_iter().enumerate() {
+                    if m <= 0.0 {
+                        return Some((il * pl + n, Ok((k + 1, m))));
+                    }
+                }
             }
+            None
         });
         match failure {
-            Some((n, minor, value)) => {
+            None => Ok(()),
+            Some((n, what)) => {
                 let mut cell = comps[0].unravel(n);
                 cell[0] += self.offset;
-                Err(AslError::LossOfPositiveDefiniteness {
-                    time,
-                    cell,
-                    minor,
-                    value,
+                Err(match what {
+                    Err(variable) => AslError::NonFinite {
+                        time,
+                        cell,
+                        variable,
+                    },
+                    Ok((minor, value)) => AslError::LossOfPositiveDefiniteness {
+                        time,
+                        cell,
+                        minor,
+                        value,
+                    },
                 })
             }
-            None => Ok(()),
         }
     }
 
@@ -721,5 +776,34 @@ impl ViscoelasticStress {
                     }
                 }
             });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Limiter;
+
+    #[test]
+    fn division_free_limiters_match_phi_of_theta() {
+        let all = [
+            Limiter::Upwind,
+            Limiter::Minmod,
+            Limiter::Superbee,
+            Limiter::VanLeer,
+            Limiter::MonotonizedCentral,
+        ];
+        let values = [-3.0, -1.0, -0.25, 0.1, 0.5, 1.0, 1.5, 2.0, 4.0];
+        for l in all {
+            for &w in &values {
+                for &u in &values {
+                    let a = l.limited_wave(w, u);
+                    let b = l.phi(u / w) * w;
+                    assert!(
+                        (a - b).abs() <= 1e-14 * (1.0 + b.abs()),
+                        "{l:?} {w} {u}: {a} {b}"
+                    );
+                }
+            }
+        }
     }
 }
