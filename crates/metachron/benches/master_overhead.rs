@@ -149,12 +149,10 @@ fn bench_fmu(c: &mut Criterion) {
         eprintln!("master_step_fmu: target/fmu/*.fmu missing; run `cargo xtask fmu` to include it");
         return;
     }
-    let text = format!(
-        "stop_time = 1e9\nstep = 1e-3\n[coupling]\nalgorithm = \"gauss-seidel\"\n\
-         [[fmu]]\nname = \"oscillator\"\npath = \"target/fmu/Oscillator.fmu\"\n\
-         [[fmu]]\nname = \"damper\"\npath = \"target/fmu/Damper.fmu\"\n"
-    );
-    let scenario = Scenario::from_toml(&text, Path::new("bench.toml"), &root).expect("scenario");
+    let text = "stop_time = 1e9\nstep = 1e-3\n[coupling]\nalgorithm = \"gauss-seidel\"\n\
+                [[fmu]]\nname = \"oscillator\"\npath = \"target/fmu/Oscillator.fmu\"\n\
+                [[fmu]]\nname = \"damper\"\npath = \"target/fmu/Damper.fmu\"\n";
+    let scenario = Scenario::from_toml(text, Path::new("bench.toml"), &root).expect("scenario");
     let mut sim = Simulation::new(scenario).expect("loads");
     let mut group = c.benchmark_group("master_step_fmu");
     group.bench_function("gauss-seidel", |b| {

@@ -28,7 +28,7 @@ pub enum CouplingError {
     /// A slave call failed.
     #[error("t = {time} s: instance `{instance}`: {source}")]
     Slave {
-        /// Time of the failing call [s].
+        /// Time of the failing call \[s\].
         time: f64,
         /// The instance.
         instance: String,
@@ -40,7 +40,7 @@ pub enum CouplingError {
         "t = {time} s: `{instance}.{variable}` is {value}; stopping (rows up to the previous communication point are kept)"
     )]
     NotFinite {
-        /// Communication point [s].
+        /// Communication point \[s\].
         time: f64,
         /// The instance.
         instance: String,
@@ -55,11 +55,11 @@ pub enum CouplingError {
         last_successful_time.map(|t| format!(", last successful time {t} s")).unwrap_or_default()
     )]
     Discarded {
-        /// Start of the step [s].
+        /// Start of the step \[s\].
         time: f64,
         /// The instance.
         instance: String,
-        /// The step size [s].
+        /// The step size \[s\].
         step: f64,
         /// `fmi2LastSuccessfulTime`, if given.
         last_successful_time: Option<f64>,
@@ -69,13 +69,13 @@ pub enum CouplingError {
         "t = {time} s: instance `{instance}` still discards steps of {step} s, below coupling.min_step = {min_step} s"
     )]
     StepTooSmall {
-        /// Start of the step [s].
+        /// Start of the step \[s\].
         time: f64,
         /// The instance that discarded last.
         instance: String,
-        /// The last step tried [s].
+        /// The last step tried \[s\].
         step: f64,
-        /// The lower bound [s].
+        /// The lower bound \[s\].
         min_step: f64,
     },
     /// The strong coupling did not converge.
@@ -85,7 +85,7 @@ pub enum CouplingError {
     NotConverged {
         /// The algorithm.
         algorithm: &'static str,
-        /// Start of the step [s].
+        /// Start of the step \[s\].
         time: f64,
         /// Iterations done.
         iterations: u32,
@@ -121,7 +121,7 @@ pub struct Counters {
 }
 
 /// Charges wall time to buckets: one per instance (time inside its calls) and one for the
-/// master. Each [`lap`](Stopwatch::lap) charges the time since the previous lap.
+/// master. Each lap charges the time since the previous lap to one bucket.
 #[derive(Debug, Clone)]
 pub struct Stopwatch {
     last: Instant,
@@ -342,12 +342,12 @@ impl CoupledSystem {
         let mut extra_vrs = Vec::new();
         let mut extra_range = Vec::with_capacity(n);
         let mut extra_index = std::collections::HashMap::new();
-        for i in 0..n {
+        for (i, slave) in slaves.iter().enumerate() {
             let start = extra_vrs.len();
             for r in plan.recorded.iter().filter(|r| r.instance == i) {
                 if !slot_of.contains_key(r) && !extra_index.contains_key(r) {
                     extra_index.insert(*r, extra_vrs.len());
-                    extra_vrs.push(slaves[i].description().variables[r.variable].value_reference);
+                    extra_vrs.push(slave.description().variables[r.variable].value_reference);
                 }
             }
             extra_range.push(start..extra_vrs.len());

@@ -95,13 +95,13 @@ pub struct Summary {
     pub completed: bool,
     /// Why it stopped early, if it did.
     pub error: Option<String>,
-    /// Start time [s].
+    /// Start time \[s\].
     pub start_time: f64,
-    /// Stop time [s].
+    /// Stop time \[s\].
     pub stop_time: f64,
-    /// Time reached [s].
+    /// Time reached \[s\].
     pub end_time: f64,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub step: f64,
     /// Accepted steps (pieces of halved steps included).
     pub steps: u64,

@@ -76,28 +76,8 @@ pub enum ScenarioError {
         known: Vec<String>,
     },
     /// A variable that the instance does not have (with that role).
-    #[error(
-        "{}: key `{key}`: instance `{instance}` ({model}) has no {expected} named `{variable}`{}",
-        file.display(), suggestion(variable, known, expected_plural)
-    )]
-    UnknownVariable {
-        /// The scenario file.
-        file: PathBuf,
-        /// The key.
-        key: String,
-        /// The instance.
-        instance: String,
-        /// The instance's model name.
-        model: String,
-        /// The variable name given.
-        variable: String,
-        /// The role expected, e.g. `parameter`.
-        expected: &'static str,
-        /// The same, plural, for the list of candidates.
-        expected_plural: &'static str,
-        /// The variables of that role.
-        known: Vec<String>,
-    },
+    #[error(transparent)]
+    UnknownVariable(Box<UnknownVariable>),
     /// An FMU that cannot be used.
     #[error("{}: key `{key}`: {source}", file.display())]
     Load {
@@ -106,8 +86,33 @@ pub enum ScenarioError {
         /// The key, e.g. `fmu[1].path`.
         key: String,
         /// The loader's error.
-        source: crate::loader::LoadError,
+        source: Box<crate::loader::LoadError>,
     },
+}
+
+/// A variable that an instance does not have (with the role the key needs).
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "{}: key `{key}`: instance `{instance}` ({model}) has no {expected} named `{variable}`{}",
+    file.display(), suggestion(variable, known, expected_plural)
+)]
+pub struct UnknownVariable {
+    /// The scenario file.
+    pub file: PathBuf,
+    /// The key.
+    pub key: String,
+    /// The instance.
+    pub instance: String,
+    /// The instance's model name.
+    pub model: String,
+    /// The variable name given.
+    pub variable: String,
+    /// The role expected, e.g. `parameter`.
+    pub expected: &'static str,
+    /// The same, plural, for the list of candidates.
+    pub expected_plural: &'static str,
+    /// The variables of that role.
+    pub known: Vec<String>,
 }
 
 /// The coupling algorithm, key `coupling.algorithm`.
@@ -261,7 +266,7 @@ pub struct CouplingConfig {
     pub order: Vec<usize>,
     /// Reaction to `fmi2Discard`.
     pub on_discard: OnDiscard,
-    /// Smallest step the halving may reach [s] (default: `step / 1024`).
+    /// Smallest step the halving may reach \[s\] (default: `step / 1024`).
     pub min_step: f64,
     /// Strong-coupling settings (used by `aitken`).
     pub aitken: AitkenSettings,
@@ -316,11 +321,11 @@ pub struct Scenario {
     pub file: PathBuf,
     /// Name, for the SSP and the summary (default: the file stem).
     pub name: String,
-    /// Start time [s] (default: 0).
+    /// Start time \[s\] (default: 0).
     pub start_time: f64,
-    /// Stop time [s].
+    /// Stop time \[s\].
     pub stop_time: f64,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub step: f64,
     /// Wire same-name outputs to inputs automatically (default: true).
     pub auto_connect: bool,
@@ -717,7 +722,7 @@ impl Scenario {
                        expected_plural,
                        causalities: &[Causality]| {
             let d = descriptions[instance];
-            ScenarioError::UnknownVariable {
+            ScenarioError::UnknownVariable(Box::new(UnknownVariable {
                 file: file.clone(),
                 key,
                 instance: self.fmus[instance].name.clone(),
@@ -730,7 +735,7 @@ impl Scenario {
                     .into_iter()
                     .map(str::to_owned)
                     .collect(),
-            }
+            }))
         };
         let value_error = |key: String, expected: String, found: String| ScenarioError::Value {
             file: file.clone(),

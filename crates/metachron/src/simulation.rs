@@ -26,7 +26,7 @@ pub enum RunError {
         /// The scenario file.
         file: PathBuf,
         /// The cause.
-        source: CouplingError,
+        source: Box<CouplingError>,
     },
     /// An output file cannot be written.
     #[error("{}: cannot write: {source}", path.display())]
@@ -62,7 +62,7 @@ impl Simulation {
             let load = |source| ScenarioError::Load {
                 file: scenario.file.clone(),
                 key: format!("fmu[{i}].path"),
-                source,
+                source: Box::new(source),
             };
             let archive = match archives.iter().find(|a| a.path() == fmu.path) {
                 Some(a) => Rc::clone(a),
@@ -86,7 +86,7 @@ impl Simulation {
                 .map_err(|source| ScenarioError::Load {
                     file: scenario.file.clone(),
                     key: format!("fmu[{i}].path"),
-                    source,
+                    source: Box::new(source),
                 })?;
             slaves.push(Box::new(slave));
         }
@@ -215,7 +215,7 @@ impl Simulation {
         let file = self.scenario.file.clone();
         let coupling = |source| RunError::Coupling {
             file: file.clone(),
-            source,
+            source: Box::new(source),
         };
         let first = match self.next_point {
             Some(k) => k,
@@ -282,7 +282,7 @@ impl Simulation {
         let file = s.file.clone();
         let coupling = |source| RunError::Coupling {
             file: file.clone(),
-            source,
+            source: Box::new(source),
         };
         self.prepare().map_err(coupling)?;
         let s = &self.scenario;

@@ -136,7 +136,7 @@ pub enum StepOutcome {
     /// The slave could not complete the step (`fmi2Discard`); it stopped at
     /// `last_successful_time` if it says so. The master must roll back or stop.
     Discarded {
-        /// `fmi2LastSuccessfulTime` [s], when the slave answers it.
+        /// `fmi2LastSuccessfulTime` \[s\], when the slave answers it.
         last_successful_time: Option<f64>,
     },
 }
@@ -176,7 +176,7 @@ fn format_messages(messages: &[String]) -> String {
 pub trait Slave {
     /// The variable table and capabilities.
     fn description(&self) -> &SlaveDescription;
-    /// Sets up the experiment on `[start_time, stop_time]` [s] and enters initialization mode.
+    /// Sets up the experiment on `[start_time, stop_time]` \[s\] and enters initialization mode.
     fn setup(&mut self, start_time: f64, stop_time: f64) -> Result<(), SlaveError>;
     /// Leaves initialization mode.
     fn exit_initialization(&mut self) -> Result<(), SlaveError>;
@@ -190,7 +190,7 @@ pub trait Slave {
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), SlaveError>;
     /// Sets String values.
     fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<(), SlaveError>;
-    /// Advances from `t` by `h` [s] with the inputs held constant. `no_rollback` promises that
+    /// Advances from `t` by `h` \[s\] with the inputs held constant. `no_rollback` promises that
     /// the master will not restore a state from before `t`.
     fn do_step(&mut self, t: f64, h: f64, no_rollback: bool) -> Result<StepOutcome, SlaveError>;
     /// Saves the complete state into the slave's single rollback slot (overwriting it).
