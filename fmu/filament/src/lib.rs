@@ -5,13 +5,18 @@
 //! Inputs are the fluid's `Frest` and `R` of every node, treated implicitly inside the step
 //! (`F = Frest - R v`); with `R = 0` and `Frest = F` the coupling is the paper's explicit
 //! splitting (Section 4.4). Cilia are stepped in parallel with rayon.
+//!
+//! Each cilium starts at rest, straight along the wall normal, unless its parameter
+//! `cilium[i].theta0` \[rad\] is set: it then starts as a circular arc bent towards +y whose
+//! tangent turns by `theta0` from the clamp to the tip (segment angles `theta0 (k + 1/2) / N_s`
+//! at the segment midpoints). Tests release such a bend to measure the relaxation time.
 
 use metachron_filament::{
     ActiveMoment, CiliaRow, Filament, FilamentConfig, FilamentError, FilamentParams, FilamentState,
     IntegrationParameters, Mat3, NodeLoads, Vec3,
 };
 use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
-use metachron_interface::{CiliaLayout, Field, Slot, fields};
+use metachron_interface::{CiliaLayout, Field, Role, Shape, Slot, fields};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -53,10 +58,20 @@ impl Config {
     }
 }
 
+/// Initial bend of a cilium \[rad\] (structure-only parameter, see the crate docs).
+const INITIAL_BEND: Field = Field {
+    name: "theta0",
+    shape: Shape::Scalar,
+    unit: Some("rad"),
+    description: "Initial bend at rest (tip tangent angle of a circular arc, 0 = straight)",
+    role: Role::Parameter,
+};
+
 /// The per-cilium variables, in value-reference order.
-const FIELDS: [Field; 8] = [
+const FIELDS: [Field; 9] = [
     fields::BASE,
     fields::PHASE_OFFSET,
+    INITIAL_BEND,
     fields::FORCE_AT_REST,
     fields::RESISTANCE,
     fields::POSITION,
@@ -66,12 +81,13 @@ const FIELDS: [Field; 8] = [
 ];
 const BASE: usize = 0;
 const PHI: usize = 1;
-const FREST: usize = 2;
-const R: usize = 3;
-const POSITION: usize = 4;
-const VELOCITY: usize = 5;
-const PHASE: usize = 6;
-const POWER: usize = 7;
+const THETA0: usize = 2;
+const FREST: usize = 3;
+const R: usize = 4;
+const POSITION: usize = 5;
+const VELOCITY: usize = 6;
+const PHASE: usize = 7;
+const POWER: usize = 8;
 
 /// What the FMU state holds (the filament discretisation and the layout are rebuilt from the
 /// configuration).
@@ -83,6 +99,7 @@ struct Saved {
     start_time: f64,
     bases: Vec<Vec3>,
     phis: Vec<f64>,
+    bends: Vec<f64>,
     states: Vec<FilamentState>,
     frest: Vec<Vec<Vec3>>,
     resistance: Vec<Vec<Mat3>>,
@@ -99,6 +116,8 @@ pub struct FilamentFmu {
     start_time: f64,
     bases: Vec<Vec3>,
     phis: Vec<f64>,
+    /// Initial bend `theta0` of each cilium \[rad\].
+    bends: Vec<f64>,
     states: Vec<FilamentState>,
     /// Copy of the states before a step, restored if any cilium fails.
     backup: Vec<FilamentState>,
@@ -120,6 +139,7 @@ impl TryFrom<Saved> for FilamentFmu {
             start_time: s.start_time,
             bases: s.bases,
             phis: s.phis,
+            bends: s.bends,
             backup: s.states.clone(),
             states: s.states,
             frest: s.frest,
@@ -136,6 +156,7 @@ impl From<FilamentFmu> for Saved {
             start_time: m.start_time,
             bases: m.bases,
             phis: m.phis,
+            bends: m.bends,
             states: m.states,
             frest: m.frest,
             resistance: m.resistance,
@@ -166,14 +187,23 @@ fn model_error(cilium: usize, e: FilamentError) -> ModelError {
 
 impl FilamentFmu {
     fn rebuild_states(&mut self) -> Result<(), ModelError> {
+        let segments = self.filament.segments();
         for (i, state) in self.states.iter_mut().enumerate() {
-            *state =
-                FilamentState::new(&self.filament, self.bases[i], self.phis[i], self.start_time)
-                    .map_err(|e| ModelError::InvalidValue {
-                        variable: format!("cilium[{}].base / phi", i + 1),
-                        value: format!("{:?}, {}", self.bases[i], self.phis[i]),
-                        expected: e.to_string(),
-                    })?;
+            let angles = (0..segments)
+                .map(|k| self.bends[i] * (k as f64 + 0.5) / segments as f64)
+                .collect();
+            *state = FilamentState::from_angles(
+                &self.filament,
+                self.bases[i],
+                self.phis[i],
+                self.start_time,
+                angles,
+            )
+            .map_err(|e| ModelError::InvalidValue {
+                variable: format!("cilium[{}].base / phi / theta0", i + 1),
+                value: format!("{:?}, {}, {}", self.bases[i], self.phis[i], self.bends[i]),
+                expected: e.to_string(),
+            })?;
         }
         self.stale = false;
         Ok(())
@@ -238,6 +268,7 @@ impl FmuModel for FilamentFmu {
             filament,
             bases,
             phis,
+            bends: vec![0.0; n],
         };
         for i in 0..n {
             let state = FilamentState::new(&model.filament, model.bases[i], model.phis[i], 0.0)
@@ -301,6 +332,7 @@ impl FmuModel for FilamentFmu {
         match field {
             BASE => self.bases[i][index],
             PHI => self.phis[i],
+            THETA0 => self.bends[i],
             FREST => self.frest[i][index / 3][index % 3],
             R => self.resistance[i][index / 9][index / 3 % 3][index % 3],
             POSITION => state.positions()[index / 3][index % 3],
@@ -327,6 +359,10 @@ impl FmuModel for FilamentFmu {
             }
             PHI => {
                 self.phis[i] = value;
+                self.stale = true;
+            }
+            THETA0 => {
+                self.bends[i] = value;
                 self.stale = true;
             }
             FREST => self.frest[i][index / 3][index % 3] = value,
