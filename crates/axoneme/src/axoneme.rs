@@ -12,8 +12,8 @@
 //! * each doublet and each central microtubule is one beam of the annulus of Table 1, n_B
 //!   elements; links attach to the beam centrelines;
 //! * at every link station (every 87.5 nm) there are: nexin links between adjacent doublets
-//!   (a crossed pair of springs between this and the previous station, whose sliding stiffness
-//!   is the nexin value), a radial spoke from each doublet to the sheath, a link from each
+//!   (an axial spring, eq. 4, holding their distance, plus a sliding link of the same stiffness
+//!   resisting longitudinal shear — the property the nexin value was measured for), a radial spoke from each doublet to the sheath, a link from each
 //!   doublet to the membrane, and links from each sheath point to both central microtubules;
 //!   link ends inside a beam element are interpolated linearly (C⁰) between its nodes;
 //! * membrane and sheath are rings of 9 point nodes at every beam-node station, joined by
@@ -131,7 +131,8 @@ impl Axoneme {
                 (0..DOUBLETS)
                     .map(|m| {
                         let a = ring_angle(m);
-                        let node = s.add_point_node(Vector3::new(x, radius * a.cos(), radius * a.sin()))?;
+                        let node =
+                            s.add_point_node(Vector3::new(x, radius * a.cos(), radius * a.sin()))?;
                         s.set_mass(node, config.surfaces.areal_density * w * trib, 0.0)?;
                         Ok(node)
                     })
@@ -169,25 +170,27 @@ impl Axoneme {
             let (e, xi) = locate(sarc);
             Anchor::between(rings[e][m], rings[e + 1][m], xi)
         };
-        let chord = 2.0 * r0 * (PI / DOUBLETS as f64).sin();
         let links = &config.links;
-        let mut prev = 0.0;
         for &sj in &link_stations {
-            let ds = sj - prev;
-            let c = ds / (ds * ds + chord * chord).sqrt();
-            let k_diag = links.nexin / (2.0 * c * c);
             for m in 0..DOUBLETS {
                 let a = &beam_nodes[m];
                 let b = &beam_nodes[(m + 1) % DOUBLETS];
-                s.add_spring(on(a, prev), on(b, sj), k_diag)?;
-                s.add_spring(on(a, sj), on(b, prev), k_diag)?;
+                s.add_spring(on(a, sj), on(b, sj), links.nexin)?;
+                s.add_sliding_link(on(a, sj), on(b, sj), links.nexin)?;
                 s.add_spring(on(a, sj), ring_at(&sheath_nodes, m, sj), links.radial_spoke)?;
-                s.add_spring(on(a, sj), ring_at(&membrane_nodes, m, sj), links.membrane_link)?;
+                s.add_spring(
+                    on(a, sj),
+                    ring_at(&membrane_nodes, m, sj),
+                    links.membrane_link,
+                )?;
                 for c in [DOUBLETS, DOUBLETS + 1] {
-                    s.add_spring(ring_at(&sheath_nodes, m, sj), on(&beam_nodes[c], sj), links.central_pair_link)?;
+                    s.add_spring(
+                        ring_at(&sheath_nodes, m, sj),
+                        on(&beam_nodes[c], sj),
+                        links.central_pair_link,
+                    )?;
                 }
             }
-            prev = sj;
         }
         // Membrane and sheath networks.
         for (rings, gamma, w) in [
@@ -202,8 +205,16 @@ impl Axoneme {
                 for m in 0..DOUBLETS {
                     let m1 = (m + 1) % DOUBLETS;
                     s.add_spring(Anchor::at(rings[i][m]), Anchor::at(rings[i][m1]), k_circ)?;
-                    s.add_spring(Anchor::at(rings[i - 1][m]), Anchor::at(rings[i][m1]), k_diag)?;
-                    s.add_spring(Anchor::at(rings[i - 1][m1]), Anchor::at(rings[i][m]), k_diag)?;
+                    s.add_spring(
+                        Anchor::at(rings[i - 1][m]),
+                        Anchor::at(rings[i][m1]),
+                        k_diag,
+                    )?;
+                    s.add_spring(
+                        Anchor::at(rings[i - 1][m1]),
+                        Anchor::at(rings[i][m]),
+                        k_diag,
+                    )?;
                 }
             }
         }
@@ -317,18 +328,21 @@ impl Axoneme {
                     });
                 }
             }
-            splines.push(
-                CubicSpline::natural(&knots, &w.amplitude).ok_or(AxonemeError::InvalidParameter {
+            splines.push(CubicSpline::natural(&knots, &w.amplitude).ok_or(
+                AxonemeError::InvalidParameter {
                     name: "amplitude",
                     value: n as f64,
                     reason: "needs at least two spline coefficients",
-                })?,
-            );
+                },
+            )?);
         }
         let s = &mut self.structure;
         s.drive_frequency = forcing.angular_frequency * units::TIME;
-        let stations: Vec<(usize, f64)> =
-            s.dyneins().iter().map(|d| (d.pair, d.arc_length * units::LENGTH)).collect();
+        let stations: Vec<(usize, f64)> = s
+            .dyneins()
+            .iter()
+            .map(|d| (d.pair, d.arc_length * units::LENGTH))
+            .collect();
         for ((pair, sarc), drive) in stations.into_iter().zip(s.drive.iter_mut()) {
             let w = &forcing.waves[pair];
             drive.amplitude = splines[pair].eval(sarc) / units::FORCE_PER_LENGTH;
@@ -372,7 +386,10 @@ impl Axoneme {
     pub fn centreline(&self) -> Vec<Vector3<f64>> {
         (0..self.station_count())
             .map(|i| {
-                self.beam_nodes.iter().map(|b| self.structure.position(b[i])).sum::<Vector3<f64>>()
+                self.beam_nodes
+                    .iter()
+                    .map(|b| self.structure.position(b[i]))
+                    .sum::<Vector3<f64>>()
                     / MICROTUBULES as f64
             })
             .collect()
@@ -382,14 +399,22 @@ impl Axoneme {
     pub fn centreline_velocity(&self) -> Vec<Vector3<f64>> {
         (0..self.station_count())
             .map(|i| {
-                self.beam_nodes.iter().map(|b| self.structure.velocity(b[i])).sum::<Vector3<f64>>()
+                self.beam_nodes
+                    .iter()
+                    .map(|b| self.structure.velocity(b[i]))
+                    .sum::<Vector3<f64>>()
                     / MICROTUBULES as f64
             })
             .collect()
     }
 
     /// Static equilibrium under the current loads with the dynein forces frozen at `time` (s).
-    pub fn solve_static(&mut self, time: f64, load_steps: usize, newton: &NewtonParameters) -> Result<SolveReport> {
+    pub fn solve_static(
+        &mut self,
+        time: f64,
+        load_steps: usize,
+        newton: &NewtonParameters,
+    ) -> Result<SolveReport> {
         self.structure.solve_static(time, load_steps, newton)
     }
 

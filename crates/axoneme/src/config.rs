@@ -83,8 +83,8 @@ pub struct Links {
     /// Axial spacing of the links (m); Section 5: 87.5 nm.
     pub spacing: f64,
     /// Nexin link stiffness between adjacent doublets (N/m); Section 3.1.2: 2 pN/nm, measured
-    /// under longitudinal shearing. Realised as a crossed pair of axial springs per station
-    /// whose small-strain *sliding* stiffness equals this value.
+    /// under longitudinal shearing. Used both for the axial spring between the doublets and
+    /// for the sliding link resisting their relative longitudinal shear.
     pub nexin: f64,
     /// Radial spoke stiffness, A tubule to central sheath (N/m); Section 3.1.2: 10 pN/nm.
     pub radial_spoke: f64,

@@ -11,14 +11,14 @@
 //! solvers → axoneme geometry and forcing.
 #![forbid(unsafe_code)]
 
+pub mod axoneme;
+pub mod config;
 pub mod element;
 pub mod error;
 pub mod rotation;
 pub mod section;
 pub mod solver;
 pub mod spline;
-pub mod config;
-pub mod axoneme;
 pub mod structure;
 pub mod units;
 

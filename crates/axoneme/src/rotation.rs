@@ -71,7 +71,10 @@ mod tests {
         let ji = left_jacobian_inv(&psi);
         assert!((j * ji - Matrix3::identity()).norm() < 1e-12);
         // log is exact for tiny and near-π angles
-        for v in [Vector3::new(1e-9, -2e-10, 3e-9), Vector3::new(0.0, 0.0, 3.1)] {
+        for v in [
+            Vector3::new(1e-9, -2e-10, 3e-9),
+            Vector3::new(0.0, 0.0, 3.1),
+        ] {
             assert!((log(&exp(&v)) - v).norm() < 1e-15 * v.norm().max(1.0) * 10.0);
         }
         let h = 1e-6;

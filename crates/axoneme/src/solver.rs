@@ -189,9 +189,22 @@ impl Structure {
             self.apply_increment(&rhs);
             report.iterations += 1;
             if std::env::var("AXO_DEBUG").is_ok() {
-                let mt = rhs.iter().zip(&rot).filter(|(_, r)| !**r).map(|(d, _)| d.abs()).fold(0.0, f64::max);
-                let mr = rhs.iter().zip(&rot).filter(|(_, r)| **r).map(|(d, _)| d.abs()).fold(0.0, f64::max);
-                eprintln!("lambda {lambda} it {} res {fr:e} {mr:e} inc {mt:e} {mr:e}", report.iterations);
+                let mt = rhs
+                    .iter()
+                    .zip(&rot)
+                    .filter(|(_, r)| !**r)
+                    .map(|(d, _)| d.abs())
+                    .fold(0.0, f64::max);
+                let mr = rhs
+                    .iter()
+                    .zip(&rot)
+                    .filter(|(_, r)| **r)
+                    .map(|(d, _)| d.abs())
+                    .fold(0.0, f64::max);
+                eprintln!(
+                    "lambda {lambda} it {} res {fr:e} {mr:e} inc {mt:e} {mr:e}",
+                    report.iterations
+                );
             }
             if newton.converged(&rhs, &rot) {
                 return Ok(report);

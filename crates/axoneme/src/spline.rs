@@ -31,7 +31,8 @@ impl CubicSpline {
                 let h1 = knots[i + 1] - knots[i];
                 diag[k] = 2.0 * (h0 + h1);
                 upper[k] = h1;
-                rhs[k] = 6.0 * ((values[i + 1] - values[i]) / h1 - (values[i] - values[i - 1]) / h0);
+                rhs[k] =
+                    6.0 * ((values[i + 1] - values[i]) / h1 - (values[i] - values[i - 1]) / h0);
             }
             // Thomas algorithm (lower = h0 of the next row = upper of this row).
             for k in 1..m {
@@ -66,7 +67,8 @@ impl CubicSpline {
         let b = (s - self.knots[i]) / h;
         a * self.values[i]
             + b * self.values[i + 1]
-            + ((a * a * a - a) * self.second[i] + (b * b * b - b) * self.second[i + 1]) * h * h / 6.0
+            + ((a * a * a - a) * self.second[i] + (b * b * b - b) * self.second[i + 1]) * h * h
+                / 6.0
     }
 }
 

@@ -8,8 +8,9 @@
 use crate::element::beam::Beam;
 use crate::element::dynein::DyneinPair;
 use crate::element::planar_beam::PlanarBeam;
+use crate::element::sliding::{SlidingLink, SlidingMatrix};
 use crate::element::spring::Spring;
-use crate::element::{Anchor, LocalMatrix, LocalVector};
+use crate::element::{Anchor, LocalMatrix};
 use crate::error::{AxonemeError, Result, non_negative, positive};
 use crate::rotation::exp;
 use crate::section::{BeamSection, ShearCorrection};
@@ -138,6 +139,7 @@ pub struct Structure {
     dof: Vec<[Option<usize>; 6]>,
     ndof: usize,
     springs: Vec<Spring>,
+    sliding: Vec<SlidingLink>,
     beams: Vec<Beam>,
     planar_beams: Vec<PlanarBeam>,
     dyneins: Vec<DyneinPair>,
@@ -170,6 +172,7 @@ impl Structure {
             dof: Vec::new(),
             ndof: 0,
             springs: Vec::new(),
+            sliding: Vec::new(),
             beams: Vec::new(),
             planar_beams: Vec::new(),
             dyneins: Vec::new(),
@@ -285,6 +288,47 @@ impl Structure {
         self.springs.push(s);
         self.invalidate();
         Ok(self.springs.len() - 1)
+    }
+
+    /// Add a sliding link of sliding stiffness `k` (N/m) between two anchors whose nodes are the
+    /// ends of the filament elements carrying them (see
+    /// [`crate::element::sliding::SlidingLink`]); stress free now. Returns its index.
+    pub fn add_sliding_link(&mut self, a: Anchor, b: Anchor, k: f64) -> Result<usize> {
+        non_negative("sliding_stiffness", k)?;
+        for n in a.nodes.iter().chain(b.nodes.iter()) {
+            self.check_node(*n)?;
+        }
+        if a.nodes[0] == a.nodes[1] || b.nodes[0] == b.nodes[1] {
+            return Err(AxonemeError::InvalidParameter {
+                name: "sliding link anchor",
+                value: f64::NAN,
+                reason: "anchor nodes must be the two distinct ends of an element",
+            });
+        }
+        for n in a.nodes.iter().chain(b.nodes.iter()) {
+            if self.kind[*n] != NodeKind::Frame {
+                return Err(AxonemeError::InvalidParameter {
+                    name: "sliding link anchor",
+                    value: f64::NAN,
+                    reason: "sliding links need frame nodes",
+                });
+            }
+        }
+        let mut l = SlidingLink {
+            a,
+            b,
+            stiffness: k / units::STIFFNESS,
+            reference: 0.0,
+        };
+        l.reference = l.sliding(&self.x, &self.r);
+        self.sliding.push(l);
+        self.invalidate();
+        Ok(self.sliding.len() - 1)
+    }
+
+    /// Sliding of link `i` from its reference (m).
+    pub fn sliding(&self, i: usize) -> f64 {
+        self.sliding[i].sliding(&self.x, &self.r) * units::LENGTH
     }
 
     fn check_beam_nodes(&self, i: usize, j: usize) -> Result<f64> {
@@ -450,6 +494,10 @@ impl Structure {
             let d = s.chord(&self.x).norm() - s.rest_length;
             e += 0.5 * s.stiffness * d * d;
         }
+        for l in &self.sliding {
+            let d = l.sliding(&self.x, &self.r);
+            e += 0.5 * l.stiffness * d * d;
+        }
         for b in &self.beams {
             let [i, j] = b.nodes;
             let st = b.state(&self.x[i], &self.r[i], &self.x[j], &self.r[j]);
@@ -504,39 +552,52 @@ impl Structure {
         s
     }
 
-    /// Visit every element with its global slots (the order defines the sparse pattern).
+    fn slots_frame4(&self, nodes: [usize; 4]) -> [Option<usize>; 24] {
+        let mut s = [None; 24];
+        for (p, n) in nodes.iter().enumerate() {
+            for c in 0..6 {
+                s[6 * p + c] = self.dof[*n][c];
+            }
+        }
+        s
+    }
+
+    /// Visit every element with its global slots, force and column-major tangent (the order
+    /// defines the sparse pattern).
     fn for_each_element(
         &self,
         t: f64,
         tangent: bool,
-        mut visit: impl FnMut(&[Option<usize>; 12], &LocalVector, Option<&LocalMatrix>),
+        mut visit: impl FnMut(&[Option<usize>], &[f64], Option<&[f64]>),
     ) {
         let mut k = LocalMatrix::zeros();
+        let mut k24 = SlidingMatrix::zeros();
         for s in &self.springs {
             let f = s.evaluate(&self.x, tangent.then_some(&mut k));
-            visit(
-                &self.slots_translational(s.nodes()),
-                &f,
-                tangent.then_some(&k),
-            );
+            let slots = self.slots_translational(s.nodes());
+            visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
+        }
+        for l in &self.sliding {
+            let f = l.evaluate(&self.x, &self.r, tangent.then_some(&mut k24));
+            let slots = self.slots_frame4(l.nodes());
+            visit(&slots, f.as_slice(), tangent.then_some(k24.as_slice()));
         }
         for b in &self.beams {
             let f = b.evaluate(&self.x, &self.r, tangent.then_some(&mut k));
-            visit(&self.slots_frame(b.nodes), &f, tangent.then_some(&k));
+            let slots = self.slots_frame(b.nodes);
+            visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
         }
         for b in &self.planar_beams {
             k.fill(0.0);
             let f = b.evaluate(&self.x, &self.r, tangent.then_some(&mut k));
-            visit(&self.slots_frame(b.nodes), &f, tangent.then_some(&k));
+            let slots = self.slots_frame(b.nodes);
+            visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
         }
         for (d, drive) in self.dyneins.iter().zip(&self.drive) {
             let force = self.dynein_force(d, drive, t);
             let f = d.evaluate(&self.x, force, tangent.then_some(&mut k));
-            visit(
-                &self.slots_translational(d.nodes()),
-                &f,
-                tangent.then_some(&k),
-            );
+            let slots = self.slots_translational(d.nodes());
+            visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
         }
     }
 
@@ -605,20 +666,18 @@ impl Structure {
             let internal = &mut out.internal;
             let values = &mut out.values;
             self.for_each_element(t, tangent, |slots, f, k| {
-                if std::env::var("AXO_DEBUG").is_ok() && (!f.iter().all(|v| v.is_finite()) || k.is_some_and(|k| !k.iter().all(|v| v.is_finite()))) {
-                    eprintln!("non-finite element slots {slots:?} f {f:?}");
-                }
                 for (a, ga) in slots.iter().enumerate() {
                     if let Some(ga) = ga {
                         internal[*ga] += f[a];
                     }
                 }
                 if let Some(k) = k {
+                    let n = slots.len();
                     for (a, ga) in slots.iter().enumerate() {
                         if ga.is_some() {
                             for (b, gb) in slots.iter().enumerate() {
                                 if gb.is_some() {
-                                    values.push(k[(a, b)]);
+                                    values.push(k[a + n * b]);
                                 }
                             }
                         }

@@ -7,8 +7,8 @@
 //! points. The pair is equal and opposite (no net force) and follows the filaments (a follower
 //! load), so its Jacobian, included in the tangent, is not symmetric.
 
-use super::{Anchor, LocalMatrix, LocalVector};
-use nalgebra::{Matrix3, Vector3};
+use super::{Anchor, LocalMatrix, LocalVector, unit_and_projector};
+use nalgebra::Vector3;
 
 /// One dynein attachment station: anchors on doublets m (A tubule) and m+1 (B tubule), and the
 /// element end nodes defining each filament's tangent.
@@ -24,12 +24,6 @@ pub struct DyneinPair {
     pub arc_length: f64,
     /// Tributary length of the station (internal units, µm): force = p(s) cos(...) × this.
     pub tributary_length: f64,
-}
-
-fn unit_and_projector(d: Vector3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
-    let l = d.norm();
-    let t = d / l;
-    (t, (Matrix3::identity() - t * t.transpose()) / l)
 }
 
 impl DyneinPair {

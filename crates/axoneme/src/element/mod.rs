@@ -7,9 +7,10 @@
 pub mod beam;
 pub mod dynein;
 pub mod planar_beam;
+pub mod sliding;
 pub mod spring;
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 /// Local internal force vector (up to 12 entries).
 pub type LocalVector = SVector<f64, 12>;
@@ -43,4 +44,11 @@ impl Anchor {
             weights: [1.0 - xi, xi],
         }
     }
+}
+
+/// Unit vector of `d` and the derivative of that unit vector, `(I - t tᵀ)/|d|`.
+pub(crate) fn unit_and_projector(d: Vector3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
+    let l = d.norm();
+    let t = d / l;
+    (t, (Matrix3::identity() - t * t.transpose()) / l)
 }

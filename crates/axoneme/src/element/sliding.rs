@@ -1,0 +1,159 @@
+//! Sliding (shear) link between two adjacent filaments: the nexin link's resistance to
+//! longitudinal shearing (Section 3.1.2, measured as 2 pN/nm "when an axoneme is subject to
+//! longitudinal shearing").
+//!
+//! The sliding of attachment point `p_b` on filament m+1 relative to `p_a` on filament m is the
+//! projection of their separation on the common axis `t` of the two cross-sections at the
+//! station, `δ = (p_b - p_a)·t - δ₀`, with `t = (t_a + t_b)/|t_a + t_b|` and `t_a` the
+//! section axis `R e₁` interpolated between the element's end triads with the anchor weights
+//! (the same C⁰ interpolation as the positions). The energy is `½ k δ²`. In small motion of a
+//! straight pair `δ = (u_b - u_a) + (y_b - y_a) θ`, the slip relative to the rotated cross
+//! section, which couples sliding to bending (rigid links give the sliding-filament
+//! composite). Interpolating the section rotation, not using the element chord, keeps the
+//! constraint consistent with the linear displacement field (a chord tangent locks bending when
+//! several links sit in one element). The link carries no axial load of its own and is
+//! invariant under rigid motion. The tangent is exact; its spin-spin part `k δ d·∇²t` is
+//! differenced from the analytic spin gradient (a function of the triads alone, no cancellation).
+
+use super::{Anchor, unit_and_projector};
+use crate::rotation::{exp, skew};
+use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
+
+/// Local force vector of the sliding link: 4 nodes × (3 translations, 3 spins).
+pub type SlidingVector = SVector<f64, 24>;
+/// Local tangent of the sliding link.
+pub type SlidingMatrix = SMatrix<f64, 24, 24>;
+
+/// A sliding link; the anchors' nodes are the frame nodes at the ends of the beam elements
+/// carrying them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlidingLink {
+    /// Attachment on filament m.
+    pub a: Anchor,
+    /// Attachment on filament m+1.
+    pub b: Anchor,
+    /// Sliding stiffness (internal units, pN/µm).
+    pub stiffness: f64,
+    /// Reference sliding δ₀ (µm).
+    pub reference: f64,
+}
+
+struct Geometry {
+    d: Vector3<f64>,
+    t: Vector3<f64>,
+    /// ∂t/∂φ_p for the four nodes.
+    dt: [Matrix3<f64>; 4],
+}
+
+impl SlidingLink {
+    /// The four node slots: filament m's element ends, then filament m+1's.
+    pub fn nodes(&self) -> [usize; 4] {
+        [
+            self.a.nodes[0],
+            self.a.nodes[1],
+            self.b.nodes[0],
+            self.b.nodes[1],
+        ]
+    }
+
+    fn weights(&self) -> [f64; 4] {
+        [
+            self.a.weights[0],
+            self.a.weights[1],
+            self.b.weights[0],
+            self.b.weights[1],
+        ]
+    }
+
+    fn geometry(&self, x: &[Vector3<f64>], r: &[Rotation3<f64>]) -> Geometry {
+        let nodes = self.nodes();
+        let w = self.weights();
+        let pa = x[nodes[0]] * w[0] + x[nodes[1]] * w[1];
+        let pb = x[nodes[2]] * w[2] + x[nodes[3]] * w[3];
+        let e: [Vector3<f64>; 4] = std::array::from_fn(|p| r[nodes[p]] * Vector3::x());
+        let (ta, pra) = unit_and_projector(e[0] * w[0] + e[1] * w[1]);
+        let (tb, prb) = unit_and_projector(e[2] * w[2] + e[3] * w[3]);
+        let (t, prg) = unit_and_projector(ta + tb);
+        let dt = std::array::from_fn(|p| {
+            let side = if p < 2 { prg * pra } else { prg * prb };
+            side * skew(&e[p]) * (-w[p])
+        });
+        Geometry { d: pb - pa, t, dt }
+    }
+
+    /// `(∂t/∂φ_p)ᵀ d` for the four triads `r` (in slot order) at fixed separation `d`.
+    fn spin_gradient(&self, r: &[Rotation3<f64>; 4], d: &Vector3<f64>) -> [Vector3<f64>; 4] {
+        let w = self.weights();
+        let e: [Vector3<f64>; 4] = std::array::from_fn(|p| r[p] * Vector3::x());
+        let (ta, pra) = unit_and_projector(e[0] * w[0] + e[1] * w[1]);
+        let (tb, prb) = unit_and_projector(e[2] * w[2] + e[3] * w[3]);
+        let (_, prg) = unit_and_projector(ta + tb);
+        std::array::from_fn(|p| {
+            let side = if p < 2 { prg * pra } else { prg * prb };
+            (side * skew(&e[p]) * (-w[p])).transpose() * d
+        })
+    }
+
+    /// Current sliding `δ` (µm).
+    pub fn sliding(&self, x: &[Vector3<f64>], r: &[Rotation3<f64>]) -> f64 {
+        let g = self.geometry(x, r);
+        g.d.dot(&g.t) - self.reference
+    }
+
+    /// Internal force and tangent on the 24 local DOFs `[x, φ]` of the four nodes.
+    pub fn evaluate(
+        &self,
+        x: &[Vector3<f64>],
+        r: &[Rotation3<f64>],
+        tangent: Option<&mut SlidingMatrix>,
+    ) -> SlidingVector {
+        let geo = self.geometry(x, r);
+        let delta = geo.d.dot(&geo.t) - self.reference;
+        let w = self.weights();
+        let s = [-w[0], -w[1], w[2], w[3]];
+        // gradient of δ: translations s_p t, spins (∂t/∂φ_p)ᵀ d
+        let mut g = SlidingVector::zeros();
+        for p in 0..4 {
+            g.fixed_rows_mut::<3>(6 * p).copy_from(&(geo.t * s[p]));
+            g.fixed_rows_mut::<3>(6 * p + 3)
+                .copy_from(&(geo.dt[p].transpose() * geo.d));
+        }
+        let k = self.stiffness;
+        if let Some(kk) = tangent {
+            *kk = g * g.transpose() * k;
+            // first-order geometric part: ∂(s_p t)/∂φ_q and its transpose
+            for p in 0..4 {
+                for q in 0..4 {
+                    let blk = geo.dt[q] * (s[p] * k * delta);
+                    let mut v = kk.fixed_view_mut::<3, 3>(6 * p, 6 * q + 3);
+                    v += blk;
+                    let mut vt = kk.fixed_view_mut::<3, 3>(6 * q + 3, 6 * p);
+                    vt += blk.transpose();
+                }
+            }
+            // second derivative of t along d: spin-spin block of k δ ∇²(d·t), by central
+            // differences of the (exact) spin gradient, a function of the triads only.
+            let h = 1e-6;
+            let nodes = self.nodes();
+            let mut rr: [Rotation3<f64>; 4] = std::array::from_fn(|p| r[nodes[p]]);
+            for q in 0..4 {
+                for c in 0..3 {
+                    let mut w = Vector3::zeros();
+                    w[c] = h;
+                    let r0 = rr[q];
+                    rr[q] = exp(&w) * r0;
+                    let gp = self.spin_gradient(&rr, &geo.d);
+                    rr[q] = exp(&-w) * r0;
+                    let gm = self.spin_gradient(&rr, &geo.d);
+                    rr[q] = r0;
+                    for p in 0..4 {
+                        let col = (gp[p] - gm[p]) * (k * delta / (2.0 * h));
+                        let mut v = kk.fixed_view_mut::<3, 1>(6 * p + 3, 6 * q + 3 + c);
+                        v += col;
+                    }
+                }
+            }
+        }
+        g * (k * delta)
+    }
+}
