@@ -78,6 +78,8 @@ fn main() {
     let half = 16.0 * (gp.nz / 2 + 1) as f64 / gp.nz as f64;
     let bytes_per_cell = 16.0 + 7.0 * half + 2.0 * half / 2.0;
     println!("poisson_s {tp:.4}");
+    let rms = (phi.data().iter().map(|x| x * x).sum::<f64>() / phi.data().len() as f64).sqrt();
+    println!("poisson_checksum {rms:.12e}");
     println!(
         "poisson_bandwidth_gb_s {:.2}",
         bytes_per_cell * cells as f64 / tp / 1e9

@@ -164,7 +164,7 @@ impl CartesianGrid {
                 p.mucus_thickness / p.mucus_cells as f64
             };
             // Exact positions of the interface and of the top, not an accumulated sum.
-            let x = if i + 1 <= p.pcl_cells {
+            let x = if i < p.pcl_cells {
                 p.pcl_thickness * (i + 1) as f64 / p.pcl_cells as f64
             } else {
                 let pcl = if p.pcl_cells > 0 {

@@ -365,9 +365,9 @@ impl AslModel {
             TopBoundary::Lid { velocity } => velocity,
             TopBoundary::AirShear { .. } => [0.0; 2],
         };
-        for c in 0..2 {
+        for (c, &l) in lid.iter().enumerate() {
             self.bottom_gauge[c].fill(0.0);
-            self.lid_gauge[c].fill(lid[c]);
+            self.lid_gauge[c].fill(l);
         }
     }
 

@@ -128,11 +128,11 @@ impl DepthProfile {
                     for k in 0..g.nz() {
                         let v = centre_velocity(model.velocity(), i, j, k);
                         let s = model.stress().map_or([0.0; 6], |s| s.at(i, j, k));
-                        for c in 0..3 {
-                            r.velocity[c] += v[c] / n;
+                        for (acc, x) in r.velocity.iter_mut().zip(v) {
+                            *acc += x / n;
                         }
-                        for c in 0..6 {
-                            r.stress[c] += s[c] / n;
+                        for (acc, x) in r.stress.iter_mut().zip(s) {
+                            *acc += x / n;
                         }
                         r.pressure += model.pressure().get(i, j, k) / n;
                     }

@@ -377,10 +377,10 @@ impl Simulation {
             }
             TopBoundary::Lid { velocity } => {
                 let tc = s.viscous_tangential.top_coefficient;
-                for comp in 0..2 {
+                for (comp, &lid) in velocity.iter().enumerate() {
                     let new = &mut s.new_lid[comp];
                     for (n, v) in new.iter_mut().enumerate() {
-                        *v = velocity[comp]
+                        *v = lid
                             - (2.0 * tangential_phi(&m.phi, nx - 1, comp, n)
                                 - tangential_phi(&m.phi_old, nx - 1, comp, n));
                     }

@@ -609,6 +609,8 @@ impl ViscoelasticStress {
 
     /// Non-finite values and positive-definiteness of the conformation $c = I + \tau/G$
     /// (leading principal minors), in one pass over x-planes.
+    // The six components are read at the same index `n`.
+    #[allow(clippy::needless_range_loop)]
     fn check(&self, time: f64) -> Result<(), AslError> {
         const NAMES: [&str; 6] = [
             "stress_xx",
