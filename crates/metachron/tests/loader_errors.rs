@@ -166,3 +166,35 @@ fn guid_mismatch_is_refused() {
         "{message}"
     );
 }
+
+#[test]
+fn validation_problems_are_warnings() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = rewrite(
+        dir.path(),
+        "badname.fmu",
+        |name, bytes| {
+            if name == "modelDescription.xml" {
+                let text = String::from_utf8(bytes)
+                    .unwrap()
+                    .replace("name=\"x0\"", "name=\"x0[\"");
+                Some((name.to_owned(), text.into_bytes()))
+            } else {
+                Some((name.to_owned(), bytes))
+            }
+        },
+        &[],
+    );
+    let archive = Rc::new(FmuArchive::open(&path).expect("loads despite the problem"));
+    assert!(
+        archive
+            .warnings()
+            .iter()
+            .any(|w| w.contains("x0[") && w.contains("structured naming convention")),
+        "{:?}",
+        archive.warnings()
+    );
+    archive
+        .instantiate("oscillator", false)
+        .expect("still usable");
+}

@@ -161,3 +161,21 @@ fn example_and_embedded_scenarios_parse() {
         .expect("example scenario");
     Scenario::default_scenario(&root).expect("embedded default scenario");
 }
+
+#[test]
+fn unknown_nested_key_is_refused() {
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "").replacen(
+        "parameters = {",
+        "paramters = {",
+        1,
+    );
+    let message = parse(&text);
+    assert!(message.contains("unknown field `paramters`"), "{message}");
+    assert!(
+        message.contains("`parameters`"),
+        "expected keys listed: {message}"
+    );
+    let text = common::pair_scenario("jacobi", 0.01, 1.0, "tolerance = 1e-6");
+    let message = parse(&text);
+    assert!(message.contains("unknown field `tolerance`"), "{message}");
+}
