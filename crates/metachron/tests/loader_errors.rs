@@ -198,3 +198,38 @@ fn validation_problems_are_warnings() {
         .instantiate("oscillator", false)
         .expect("still usable");
 }
+
+/// Rollback through the loader's FMU-state slot: save at t, step on, restore, step again:
+/// bit-identical outputs; and saving again reuses the slot.
+#[test]
+fn state_round_trip_through_the_loader() {
+    use metachron::slave::Slave;
+    let archive = Rc::new(FmuArchive::open(&common::fmu("Oscillator")).unwrap());
+    let mut osc = archive.instantiate("oscillator", false).unwrap();
+    let d = osc.description().clone();
+    let vr = |name: &str| d.variable(name).unwrap().1.value_reference;
+    let (f, x, v) = (vr("F"), vr("x"), vr("v"));
+    osc.setup(0.0, 10.0).unwrap();
+    osc.exit_initialization().unwrap();
+    osc.set_real(&[f], &[0.3]).unwrap();
+    osc.do_step(0.0, 0.1, false).unwrap();
+    osc.save_state().unwrap();
+    let mut first = [0.0; 2];
+    for k in 0..3 {
+        osc.do_step(0.1 + 0.1 * k as f64, 0.1, false).unwrap();
+    }
+    osc.get_real(&[x, v], &mut first).unwrap();
+    for _ in 0..2 {
+        osc.restore_state().unwrap();
+        for k in 0..3 {
+            osc.do_step(0.1 + 0.1 * k as f64, 0.1, false).unwrap();
+        }
+        let mut again = [0.0; 2];
+        osc.get_real(&[x, v], &mut again).unwrap();
+        assert_eq!(first.map(f64::to_bits), again.map(f64::to_bits));
+        // Back to t = 0.1 and save there again, overwriting the slot in place.
+        osc.restore_state().unwrap();
+        osc.save_state().unwrap();
+    }
+    osc.terminate().unwrap();
+}
