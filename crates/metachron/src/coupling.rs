@@ -268,6 +268,12 @@ impl fmt::Debug for CoupledSystem {
 
 impl CoupledSystem {
     /// Builds the exchange plan for `slaves` (in the order of `plan.instances`).
+    ///
+    /// # Panics
+    ///
+    /// If the number of slaves differs from `plan.instances`, or the plan refers to variables
+    /// the slaves do not have (a plan from [`Scenario::resolve`](crate::Scenario::resolve) on
+    /// the same slaves' descriptions never does).
     pub fn new(slaves: Vec<Box<dyn Slave>>, plan: &SystemPlan) -> Self {
         let n = slaves.len();
         assert_eq!(n, plan.instances.len(), "one slave per planned instance");
