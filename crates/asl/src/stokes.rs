@@ -15,6 +15,17 @@ use crate::field::Field;
 use crate::grid::{CartesianGrid, Location};
 use crate::poisson::XLineOperator;
 
+/// Viscosity \[Pa s\] of the shear stress $\sigma_{xy}, \sigma_{xz}$ on interior x-face `f`: the
+/// series combination of the two half cells, $h_c / (h_1/(2\mu_1) + (1-\theta)h_2/(2\mu_2))$ with
+/// $h_c$ the distance between the centres and $\theta$ the polymer share on the interface face.
+/// It equals $\mu$ inside a layer. With it the traction $\mu_e(\partial_x v_y + \partial_y v_x)$ is
+/// continuous across the interface (eq. 14).
+pub fn edge_viscosity(grid: &CartesianGrid, mu: &[f64], share: f64, f: usize) -> f64 {
+    let theta = if f == grid.pcl_cells() { share } else { 0.0 };
+    grid.dx_centres(f)
+        / (grid.dx(f - 1) / (2.0 * mu[f - 1]) + (1.0 - theta) * grid.dx(f) / (2.0 * mu[f]))
+}
+
 /// Kind of condition on a tangential velocity component at an x-boundary.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TangentialCondition {
@@ -100,8 +111,9 @@ impl ViscousOperator {
     }
 
     /// Operator of the normal (x) component on x-faces `0..=nx`; the two boundary faces are
-    /// pinned (no flow through the epithelium nor through the flat top surface).
-    pub fn normal(grid: &CartesianGrid, mu: &[f64]) -> Self {
+    /// pinned (no flow through the epithelium nor through the flat top surface). The y, z second
+    /// differences use the [`edge_viscosity`] of the face.
+    pub fn normal(grid: &CartesianGrid, mu: &[f64], share: f64) -> Self {
         let nx = grid.nx();
         let mut op = XLineOperator {
             lower: vec![0.0; nx + 1],
@@ -118,8 +130,7 @@ impl ViscousOperator {
             op.lower[f] = mu[f - 1] / (grid.dx(f - 1) * h);
             op.upper[f] = mu[f] / (grid.dx(f) * h);
             op.diag[f] = -(op.lower[f] + op.upper[f]);
-            // Control-volume average of the viscosity for the y, z second differences.
-            op.shift[f] = -(grid.dx(f - 1) * mu[f - 1] + grid.dx(f) * mu[f]) / (2.0 * h);
+            op.shift[f] = -edge_viscosity(grid, mu, share, f);
         }
         Self {
             operator: op,

@@ -57,7 +57,7 @@ impl ProjectionStepper {
         let plane = g.ny() * g.nz();
         Self {
             poisson: PoissonSolver::new(g),
-            viscous_normal: ViscousOperator::normal(g, &model.viscosity),
+            viscous_normal: ViscousOperator::normal(g, &model.viscosity, p.effective_share()),
             viscous_tangential: ViscousOperator::tangential(
                 g,
                 &model.viscosity,
