@@ -167,7 +167,9 @@ impl Structure {
             moment_residual: 0.0,
         };
         for _ in 0..newton.max_iterations {
+            let t0 = std::time::Instant::now();
             self.assemble(t, true, 0.0, 0.0, &mut asm)?;
+            let ta = t0.elapsed();
             let mut rhs: Vec<f64> = asm
                 .external
                 .iter()
@@ -185,6 +187,13 @@ impl Structure {
             }
             let values = std::mem::take(&mut asm.values);
             self.solve(&values, &mut rhs, time)?;
+            if std::env::var("AXO_DEBUG").is_ok() {
+                eprintln!(
+                    "assembly {ta:?} total {:?} nnz {}",
+                    t0.elapsed(),
+                    values.len()
+                );
+            }
             asm.values = values;
             self.apply_increment(&rhs);
             report.iterations += 1;

@@ -1,0 +1,73 @@
+//! Kernels and whole steps of the full axoneme (n_B = 20: 220 beams, ~2400 DOFs): one tangent
+//! assembly + sparse LU solve (one Newton iteration), and one implicit BDF2 step in a
+//! resistive fluid with a travelling dynein wave.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use metachron_axoneme::{
+    Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters,
+};
+use nalgebra::{Matrix3, Vector3};
+use std::hint::black_box;
+
+/// Resistive-force drag per station (N·s/m): ζ ≈ 4πμ/(ln(2L/a)+0.5) per unit length, μ = 1e-3 Pa s.
+fn rft_loads(ax: &Axoneme) -> Vec<CentrelineLoad> {
+    let c = ax.config();
+    let n = ax.station_count();
+    let ds = c.geometry.length / (n - 1) as f64;
+    let a = 0.5 * c.geometry.cilium_diameter;
+    let zeta = 4.0 * std::f64::consts::PI * 1e-3 / ((2.0 * c.geometry.length / a).ln() + 0.5);
+    (0..n)
+        .map(|i| CentrelineLoad {
+            resistance: Matrix3::identity() * zeta * if i == n - 1 { 0.5 * ds } else { ds },
+            ..CentrelineLoad::zero()
+        })
+        .collect()
+}
+
+fn beating(ax: &Axoneme) -> DyneinForcing {
+    let mut d = DyneinForcing::off(ax.station_count());
+    d.angular_frequency = 2.0 * std::f64::consts::PI * 15.0;
+    for (m, w) in d.waves.iter_mut().enumerate() {
+        w.amplitude.fill(if m < 4 { 2e-6 } else { -2e-6 });
+        w.wavenumber = 2.0 * std::f64::consts::PI / ax.config().geometry.length;
+    }
+    d
+}
+
+fn bench(c: &mut Criterion) {
+    let mut ax = Axoneme::new(&AxonemeConfig::paper()).unwrap();
+    let loads = rft_loads(&ax);
+    ax.set_centreline_loads(&loads).unwrap();
+    ax.set_dynein(&beating(&ax)).unwrap();
+    let mut newton = NewtonParameters::default();
+    newton.max_iterations = 1;
+    // one Newton iteration (assembly + LU + update) of the static problem
+    c.bench_function("axoneme n_B=20: one Newton iteration", |b| {
+        b.iter(|| {
+            let _ = black_box(ax.solve_static(0.0, 1, &newton));
+        })
+    });
+    let mut ax = Axoneme::new(&AxonemeConfig::paper()).unwrap();
+    ax.set_centreline_loads(&loads).unwrap();
+    ax.set_dynein(&beating(&ax)).unwrap();
+    let mut bdf = Bdf2::new(NewtonParameters::default()).unwrap();
+    let dt = 1.0 / 15.0 / 200.0;
+    let mut t = 0.0;
+    c.bench_function(
+        "axoneme n_B=20: one BDF2 step (1/200 beat, RFT drag)",
+        |b| {
+            b.iter(|| {
+                ax.step(&mut bdf, t, dt).unwrap();
+                t += dt;
+            })
+        },
+    );
+    let _ = Vector3::<f64>::zeros();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10);
+    targets = bench
+}
+criterion_main!(benches);
