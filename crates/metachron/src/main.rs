@@ -28,11 +28,64 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Draws the centreline of a cilium over its last beat cycle from a results.csv (like the
+    /// paper's Fig. 4: red in the effective stroke, blue in the recovery stroke).
+    Plot {
+        /// The results.csv of a run whose outputs include `<instance>.cilium[i].r[j,1..2]`.
+        results: PathBuf,
+        /// The PNG to write.
+        #[arg(long, short, default_value = "beat.png")]
+        out: PathBuf,
+        /// Which cilium, as its column prefix (default: the first in the file), e.g.
+        /// `cilia.cilium[3]`.
+        #[arg(long)]
+        cilium: Option<String>,
+    },
+}
+
+fn plot(results: &std::path::Path, out: &std::path::Path, cilium: Option<String>) -> ExitCode {
+    let drawn = metachron_plot::read_results(results).and_then(|(header, _)| {
+        let prefixes = metachron_plot::cilia_in(&header);
+        let prefix =
+            match cilium {
+                Some(c) if prefixes.contains(&c) => c,
+                Some(c) => {
+                    return Err(metachron_plot::PlotError::Results {
+                        file: results.to_owned(),
+                        message: format!("no centreline of `{c}`; the file has {prefixes:?}"),
+                    });
+                }
+                None => prefixes.into_iter().next().ok_or_else(|| {
+                    metachron_plot::PlotError::Results {
+                        file: results.to_owned(),
+                        message: "no cilium centreline columns (`<instance>.cilium[i].r[j,1]`)"
+                            .to_owned(),
+                    }
+                })?,
+            };
+        let frames = metachron_plot::beat_frames(results, &prefix, 24)?;
+        metachron_plot::plot_beat(&frames, &format!("{prefix}: last beat cycle"), out)
+    });
+    match drawn {
+        Ok(()) => {
+            eprintln!("metachron: wrote {}", out.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("metachron: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Plot {
+            results,
+            out,
+            cilium,
+        } => plot(&results, &out, cilium),
         Command::Run {
             scenario,
             out,

@@ -370,8 +370,36 @@ pub fn run_to_dir(scenario: Scenario, out: &Path, progress: bool) -> Result<Summ
     let (summary, error) = simulation.run(Some(&mut recorder), progress);
     let json = out.join("summary.json");
     summary.write(&json).map_err(out_err(&json))?;
+    if let Some(png) = plot_beat(&csv, out)
+        && progress
+    {
+        eprintln!("metachron: beat of the first cilium in {}", png.display());
+    }
     match error {
         Some(e) => Err(e),
         None => Ok(summary),
+    }
+}
+
+/// Draws the centreline of the first cilium over its last beat cycle into `out/beat.png` when
+/// the results hold one (paper Fig. 4). A plot is a convenience: when it cannot be drawn, the
+/// run still succeeds and the reason is printed.
+fn plot_beat(results: &Path, out: &Path) -> Option<PathBuf> {
+    let header = metachron_plot::read_results(results).ok()?.0;
+    let prefix = metachron_plot::cilia_in(&header).into_iter().next()?;
+    let png = out.join("beat.png");
+    let drawn = metachron_plot::beat_frames(results, &prefix, 24).and_then(|frames| {
+        metachron_plot::plot_beat(
+            &frames,
+            &format!("{prefix}: last beat cycle (red: effective stroke, blue: recovery)"),
+            &png,
+        )
+    });
+    match drawn {
+        Ok(()) => Some(png),
+        Err(e) => {
+            eprintln!("metachron: no beat plot: {e}");
+            None
+        }
     }
 }

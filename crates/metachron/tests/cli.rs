@@ -55,7 +55,8 @@ fn run_writes_results_summary_and_ssp() {
 
 #[test]
 fn run_without_scenario_uses_the_embedded_default() {
-    common::fmu("Oscillator");
+    common::fmu("Filament");
+    common::fmu("Rft");
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("default");
     let output = metachron()
@@ -70,10 +71,28 @@ fn run_without_scenario_uses_the_embedded_default() {
     );
     let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
     assert!(
-        summary.contains("\"scenario\": \"oscillator-damper\""),
+        summary.contains("\"scenario\": \"one-cilium-beat\""),
         "{summary}"
     );
-    assert!(summary.contains("\"steps\": 20000"), "{summary}");
+    assert!(summary.contains("\"steps\": 2000"), "{summary}");
+    // 10 beat cycles, every 4th of 2000 points plus the first: 501 rows and a header.
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 502);
+    let phase_end: f64 = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        (phase_end - 20.0 * std::f64::consts::PI).abs() < 1e-9,
+        "{phase_end}"
+    );
+    let png = std::fs::read(out.join("beat.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
 }
 
 /// A damper of c = 5000 N.s/m lagged explicitly over steps of 1 ms (c h / m = 5) makes
