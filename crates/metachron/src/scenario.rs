@@ -15,8 +15,9 @@ use serde::Deserialize;
 use crate::names::suggestion;
 use crate::slave::{Causality, SlaveDescription, VariableType};
 
-/// The embedded default scenario of `metachron run` without a scenario file: the
-/// oscillator-damper test pair from `target/fmu`, paths relative to the working directory.
+/// The embedded default scenario of `metachron run` without a scenario file: one cilium
+/// (`target/fmu/Filament.fmu`) beating in resistive-force fluid (`target/fmu/Rft.fmu`) for 10
+/// cycles, paths relative to the working directory.
 /// To change the default run, change this file.
 pub const DEFAULT_SCENARIO: &str = include_str!("default_scenario.toml");
 
