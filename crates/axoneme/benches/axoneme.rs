@@ -6,7 +6,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use metachron_axoneme::{
     Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters,
 };
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Matrix3;
 use std::hint::black_box;
 
 /// Resistive-force drag per station (N·s/m): ζ ≈ 4πμ/(ln(2L/a)+0.5) per unit length, μ = 1e-3 Pa s.
@@ -39,13 +39,9 @@ fn bench(c: &mut Criterion) {
     let loads = rft_loads(&ax);
     ax.set_centreline_loads(&loads).unwrap();
     ax.set_dynein(&beating(&ax)).unwrap();
-    let mut newton = NewtonParameters::default();
-    newton.max_iterations = 1;
-    // one Newton iteration (assembly + LU + update) of the static problem
+    // one Newton iteration (tangent assembly + sparse LU + update) of the static problem
     c.bench_function("axoneme n_B=20: one Newton iteration", |b| {
-        b.iter(|| {
-            let _ = black_box(ax.solve_static(0.0, 1, &newton));
-        })
+        b.iter(|| black_box(ax.structure_mut().newton_iteration(0.0).unwrap()))
     });
     let mut ax = Axoneme::new(&AxonemeConfig::paper()).unwrap();
     ax.set_centreline_loads(&loads).unwrap();
@@ -62,7 +58,6 @@ fn bench(c: &mut Criterion) {
             })
         },
     );
-    let _ = Vector3::<f64>::zeros();
 }
 
 criterion_group! {

@@ -101,7 +101,9 @@ impl Axoneme {
         let rs = 0.5 * g.central_sheath_diameter;
         let cp = 0.5 * g.central_pair_separation;
         let mut s = Structure::new();
-        let mut beam_nodes = vec![Vec::with_capacity(n + 1); MICROTUBULES];
+        let mut beam_nodes: Vec<Vec<usize>> = (0..MICROTUBULES)
+            .map(|_| Vec::with_capacity(n + 1))
+            .collect();
         let mut membrane_nodes = Vec::with_capacity(n + 1);
         let mut sheath_nodes = Vec::with_capacity(n + 1);
         let pi_tube = PI / 4.0

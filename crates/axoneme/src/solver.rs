@@ -148,6 +148,34 @@ impl Structure {
         result
     }
 
+    /// One Newton iteration of the static problem at full load and dynein forces frozen at
+    /// `time` (s): assemble `K_m + K_G`, factorise, solve and update. The report's residuals
+    /// are those before the update. (The building block of every solver; benchmarked.)
+    pub fn newton_iteration(&mut self, time: f64) -> Result<SolveReport> {
+        self.ensure_dofs();
+        let t = time / units::TIME;
+        let rot = self.rotational_mask();
+        let mut asm = Assembly::default();
+        self.assemble(t, true, 0.0, 0.0, &mut asm)?;
+        let mut rhs: Vec<f64> = asm
+            .external
+            .iter()
+            .zip(&asm.internal)
+            .map(|(e, i)| e - i)
+            .collect();
+        let (fr, mr) = self.residual_norms(&rhs, &rot);
+        if !all_finite(&rhs) {
+            return Err(AxonemeError::NonFinite { time });
+        }
+        self.solve(&asm.values, &mut rhs, time)?;
+        self.apply_increment(&rhs);
+        Ok(SolveReport {
+            iterations: 1,
+            force_residual: fr,
+            moment_residual: mr,
+        })
+    }
+
     fn newton_static(
         &mut self,
         time: f64,
@@ -167,9 +195,7 @@ impl Structure {
             moment_residual: 0.0,
         };
         for _ in 0..newton.max_iterations {
-            let t0 = std::time::Instant::now();
             self.assemble(t, true, 0.0, 0.0, &mut asm)?;
-            let ta = t0.elapsed();
             let mut rhs: Vec<f64> = asm
                 .external
                 .iter()
@@ -187,34 +213,9 @@ impl Structure {
             }
             let values = std::mem::take(&mut asm.values);
             self.solve(&values, &mut rhs, time)?;
-            if std::env::var("AXO_DEBUG").is_ok() {
-                eprintln!(
-                    "assembly {ta:?} total {:?} nnz {}",
-                    t0.elapsed(),
-                    values.len()
-                );
-            }
             asm.values = values;
             self.apply_increment(&rhs);
             report.iterations += 1;
-            if std::env::var("AXO_DEBUG").is_ok() {
-                let mt = rhs
-                    .iter()
-                    .zip(&rot)
-                    .filter(|(_, r)| !**r)
-                    .map(|(d, _)| d.abs())
-                    .fold(0.0, f64::max);
-                let mr = rhs
-                    .iter()
-                    .zip(&rot)
-                    .filter(|(_, r)| **r)
-                    .map(|(d, _)| d.abs())
-                    .fold(0.0, f64::max);
-                eprintln!(
-                    "lambda {lambda} it {} res {fr:e} {mr:e} inc {mt:e} {mr:e}",
-                    report.iterations
-                );
-            }
             if newton.converged(&rhs, &rot) {
                 return Ok(report);
             }

@@ -15,7 +15,12 @@ impl CubicSpline {
     /// Returns `None` for fewer than two knots, unequal lengths or non-increasing knots.
     pub fn natural(knots: &[f64], values: &[f64]) -> Option<Self> {
         let n = knots.len();
-        if n < 2 || values.len() != n || knots.windows(2).any(|w| !(w[1] > w[0])) {
+        if n < 2
+            || values.len() != n
+            || knots
+                .windows(2)
+                .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        {
             return None;
         }
         // Tridiagonal system for the second derivatives (natural: zero at both ends).

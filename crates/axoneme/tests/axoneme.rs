@@ -6,7 +6,7 @@ use metachron_axoneme::element::Anchor;
 use metachron_axoneme::{
     Axoneme, AxonemeConfig, CentrelineLoad, DyneinForcing, NewtonParameters, NodalLoad, Structure,
 };
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use std::f64::consts::PI;
 use std::time::Instant;
 

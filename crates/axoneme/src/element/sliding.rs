@@ -113,8 +113,8 @@ impl SlidingLink {
         let s = [-w[0], -w[1], w[2], w[3]];
         // gradient of δ: translations s_p t, spins (∂t/∂φ_p)ᵀ d
         let mut g = SlidingVector::zeros();
-        for p in 0..4 {
-            g.fixed_rows_mut::<3>(6 * p).copy_from(&(geo.t * s[p]));
+        for (p, sp) in s.iter().enumerate() {
+            g.fixed_rows_mut::<3>(6 * p).copy_from(&(geo.t * *sp));
             g.fixed_rows_mut::<3>(6 * p + 3)
                 .copy_from(&(geo.dt[p].transpose() * geo.d));
         }
@@ -122,9 +122,9 @@ impl SlidingLink {
         if let Some(kk) = tangent {
             *kk = g * g.transpose() * k;
             // first-order geometric part: ∂(s_p t)/∂φ_q and its transpose
-            for p in 0..4 {
+            for (p, sp) in s.iter().enumerate() {
                 for q in 0..4 {
-                    let blk = geo.dt[q] * (s[p] * k * delta);
+                    let blk = geo.dt[q] * (sp * k * delta);
                     let mut v = kk.fixed_view_mut::<3, 3>(6 * p, 6 * q + 3);
                     v += blk;
                     let mut vt = kk.fixed_view_mut::<3, 3>(6 * q + 3, 6 * p);
