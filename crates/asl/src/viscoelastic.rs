@@ -76,16 +76,20 @@ impl Limiter {
     /// division-free form (zero when the waves differ in sign).
     #[inline(always)]
     pub fn limited_wave(self, w: f64, upwind: f64) -> f64 {
-        if w * upwind <= 0.0 {
-            return 0.0;
-        }
+        // Written as selects so that the wave loops vectorise.
+        let same_sign = w * upwind > 0.0;
         let (a, b) = (w.abs(), upwind.abs());
-        match self {
+        let magnitude = match self {
             Limiter::Upwind => 0.0,
-            Limiter::Minmod => w.signum() * a.min(b),
-            Limiter::Superbee => w.signum() * (2.0 * a).min(b).max(a.min(2.0 * b)),
-            Limiter::VanLeer => 2.0 * w * upwind / (w + upwind),
-            Limiter::MonotonizedCentral => w.signum() * (0.5 * (a + b)).min(2.0 * a).min(2.0 * b),
+            Limiter::Minmod => a.min(b),
+            Limiter::Superbee => (2.0 * a).min(b).max(a.min(2.0 * b)),
+            Limiter::VanLeer => 2.0 * a * b / (a + b).max(f64::MIN_POSITIVE),
+            Limiter::MonotonizedCentral => (0.5 * (a + b)).min(2.0 * a).min(2.0 * b),
+        };
+        if same_sign {
+            magnitude.copysign(w)
+        } else {
+            0.0
         }
     }
 
@@ -581,12 +585,14 @@ impl ViscoelasticStress {
                 let s = v.z.plane(il + off);
                 for j in 0..ny {
                     let row = &p[j * nz..(j + 1) * nz];
-                    for (n, x) in qp.iter_mut().enumerate() {
-                        *x = row[(n + 2 * nz - 2) % nz];
+                    // Periodic padding: two ghosts each side for the cells, one for the faces.
+                    qp[2..nz + 2].copy_from_slice(row);
+                    for g in 0..2 {
+                        qp[1 - g] = row[(nz - 1 - g % nz) % nz];
+                        qp[nz + 2 + g] = row[g % nz];
                     }
-                    for (n, x) in sp.iter_mut().enumerate() {
-                        *x = s[j * nz + n % nz];
-                    }
+                    sp[..nz].copy_from_slice(&s[j * nz..(j + 1) * nz]);
+                    sp[nz] = s[j * nz];
                     wave_kernel(
                         [
                             &qp[0..nz],

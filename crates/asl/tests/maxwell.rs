@@ -118,39 +118,58 @@ fn oscillatory_shear_gives_maxwell_moduli() {
 
 #[test]
 fn wave_propagation_advects_a_smooth_stress_at_high_resolution() {
-    // tau_yy = sin(2 pi y / L) advected once around the periodic y-direction by a uniform v_y,
-    // relaxing as exp(-t / lambda).
+    // tau_yy = sin(2 pi s / L) + 2 advected once around the periodic direction s (y, then z)
+    // by a uniform velocity, relaxing as exp(-t / lambda).
     let m = MaxwellParameters::default();
     let length = 64e-6;
     let speed = 1e-4;
     let t_end = length / speed;
-    let mut errors = Vec::new();
-    for ny in [32usize, 64, 128] {
-        let g = mucus_grid(ny, length);
-        let mut v = VectorField::zeros(&g);
-        v.y.fill(speed);
-        let mut s = ViscoelasticStress::new(&g, m, Limiter::MonotonizedCentral, None).unwrap();
-        s.stress_mut().components[3]
-            .fill_with(|_, j, _| (2.0 * PI * (j as f64 + 0.5) / ny as f64).sin() + 2.0);
-        let steps = 2 * ny; // Courant number 0.5
-        let dt = t_end / steps as f64;
-        for n in 0..steps {
-            s.advance(&g, &v, dt, (n + 1) as f64 * dt).unwrap();
-        }
-        let decay = (-t_end / m.relaxation_time).exp();
-        let err: f64 = (0..ny)
-            .map(|j| {
-                let exact = ((2.0 * PI * (j as f64 + 0.5) / ny as f64).sin() + 2.0) * decay;
-                (s.at(1, j, 0)[3] - exact).abs()
+    for along_z in [false, true] {
+        let mut errors = Vec::new();
+        for n in [32usize, 64, 128] {
+            let g = CartesianGrid::new(&GridParameters {
+                pcl_cells: 0,
+                mucus_cells: 3,
+                ny: if along_z { 2 } else { n },
+                nz: if along_z { n } else { 2 },
+                length_y: if along_z { 2e-6 } else { length },
+                length_z: if along_z { length } else { 2e-6 },
+                ..GridParameters::default()
             })
-            .sum::<f64>()
-            / ny as f64;
-        errors.push(err);
-    }
-    let p = orders(&errors);
-    println!("L1 errors {errors:?}, orders {p:?}");
-    assert!(errors[2] < 2e-3, "L1 error {:e}", errors[2]);
-    for q in p {
-        assert!(q > 1.6, "observed order {q}");
+            .unwrap();
+            let mut v = VectorField::zeros(&g);
+            if along_z {
+                v.z.fill(speed);
+            } else {
+                v.y.fill(speed);
+            }
+            let mut s = ViscoelasticStress::new(&g, m, Limiter::MonotonizedCentral, None).unwrap();
+            let profile = |c: usize| (2.0 * PI * (c as f64 + 0.5) / n as f64).sin() + 2.0;
+            s.stress_mut().components[3].fill_with(|_, j, k| profile(if along_z { k } else { j }));
+            let steps = 2 * n; // Courant number 0.5
+            let dt = t_end / steps as f64;
+            for step in 0..steps {
+                s.advance(&g, &v, dt, (step + 1) as f64 * dt).unwrap();
+            }
+            let decay = (-t_end / m.relaxation_time).exp();
+            let err: f64 = (0..n)
+                .map(|c| {
+                    let got = if along_z {
+                        s.at(1, 1, c)
+                    } else {
+                        s.at(1, c, 1)
+                    }[3];
+                    (got - profile(c) * decay).abs()
+                })
+                .sum::<f64>()
+                / n as f64;
+            errors.push(err);
+        }
+        let p = orders(&errors);
+        println!("along z: {along_z}: L1 errors {errors:?}, orders {p:?}");
+        assert!(errors[2] < 2e-3, "L1 error {:e}", errors[2]);
+        for q in p {
+            assert!(q > 1.6, "observed order {q}");
+        }
     }
 }
