@@ -154,6 +154,12 @@ pub struct CiliaScenario {
     pub algorithm: Algorithm,
     /// The fluid's `implicit_interface` parameter (false: the paper's explicit splitting).
     pub implicit_interface: bool,
+    /// Wire the fluid's `F` to the structure's `Frest` explicitly and leave `R` unconnected
+    /// (the paper's splitting for a fluid that offers only `F`), instead of the automatic
+    /// same-name wiring.
+    pub force_to_frest: bool,
+    /// Extra lines of the `[coupling]` table, e.g. Aitken tolerances.
+    pub coupling_extra: String,
     /// Parameter and input start values of the structure, by variable name.
     pub structure_parameters: Vec<(String, f64)>,
     /// Recorded variables (`instance.variable`); empty records every output.
@@ -180,7 +186,27 @@ impl CiliaScenario {
             stop_time: period * cycles as f64,
             algorithm: Algorithm::GaussSeidel,
             implicit_interface: true,
+            force_to_frest: false,
+            coupling_extra: String::new(),
             structure_parameters: Vec::new(),
+            recorded,
+            every: 1,
+        }
+    }
+
+    /// The structure (`FilamentPassive`) alone, `cilium[1].theta0 = bend` \[rad\]: for
+    /// cantilever and relaxation checks; add a fluid with [`CiliaScenario::fluid`].
+    pub fn passive(bend: f64, step: f64, stop_time: f64, recorded: Vec<String>) -> Self {
+        Self {
+            structure: fmu("FilamentPassive"),
+            fluid: None,
+            step,
+            stop_time,
+            algorithm: Algorithm::GaussSeidel,
+            implicit_interface: true,
+            force_to_frest: false,
+            coupling_extra: String::new(),
+            structure_parameters: vec![("cilium[1].theta0".to_owned(), bend)],
             recorded,
             every: 1,
         }
@@ -189,14 +215,16 @@ impl CiliaScenario {
     /// The scenario text.
     pub fn to_toml(&self) -> String {
         let mut text = format!(
-            "name = \"cilia\"\nstart_time = 0.0\nstop_time = {:?}\nstep = {:?}\n\n[coupling]\nalgorithm = \"{}\"\n",
+            "name = \"cilia\"\nstart_time = 0.0\nstop_time = {:?}\nstep = {:?}\nauto_connect = {}\n\n[coupling]\nalgorithm = \"{}\"\n",
             self.stop_time,
             self.step,
+            !self.force_to_frest,
             self.algorithm.name()
         );
         if self.algorithm == Algorithm::GaussSeidel && self.fluid.is_some() {
             text += "order = [\"cilia\", \"fluid\"]\n";
         }
+        text += &self.coupling_extra;
         text += &format!(
             "\n[[fmu]]\nname = \"cilia\"\npath = {:?}\n",
             self.structure.display().to_string()
@@ -214,6 +242,9 @@ impl CiliaScenario {
                 self.implicit_interface
             );
         }
+        if self.force_to_frest {
+            text += &self.explicit_connections();
+        }
         text += &format!(
             "\n[output]\nevery = {}\nprogress_interval = 1e9\n",
             self.every
@@ -221,6 +252,29 @@ impl CiliaScenario {
         if !self.recorded.is_empty() {
             let list: Vec<String> = self.recorded.iter().map(|v| format!("{v:?}")).collect();
             text += &format!("variables = [{}]\n", list.join(", "));
+        }
+        text
+    }
+
+    /// Connections of cilium 1 of a one-cilium pair without automatic wiring: `r` and `v` to
+    /// the fluid, the fluid's `F` to `Frest`, `R` left at its start value 0.
+    fn explicit_connections(&self) -> String {
+        let nodes = Packaged::read().nodes();
+        let mut text = String::new();
+        let mut connect = |from: String, to: String| {
+            text += &format!("\n[[connection]]\nfrom = {from:?}\nto = {to:?}\n");
+        };
+        for j in 1..=nodes {
+            for a in 1..=3 {
+                for field in ["r", "v"] {
+                    let name = format!("cilium[1].{field}[{j},{a}]");
+                    connect(format!("cilia.{name}"), format!("fluid.{name}"));
+                }
+                connect(
+                    format!("fluid.cilium[1].F[{j},{a}]"),
+                    format!("cilia.cilium[1].Frest[{j},{a}]"),
+                );
+            }
         }
         text
     }

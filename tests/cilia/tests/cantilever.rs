@@ -27,6 +27,8 @@ fn tip_deflection_through_the_master_matches_beam_theory_within_one_percent() {
         stop_time: 40.0,
         algorithm: Algorithm::GaussSeidel,
         implicit_interface: true,
+        force_to_frest: false,
+        coupling_extra: String::new(),
         structure_parameters: vec![(format!("cilium[1].Frest[{tip},2]"), load)],
         recorded: vec![tip_y.clone(), format!("cilia.cilium[1].r[{tip},1]")],
         every: 1,

@@ -21,6 +21,8 @@ fn relaxation_time(algorithm: Algorithm, steps_per_tau: u64) -> (f64, f64) {
         stop_time: 2.5 * tau,
         algorithm,
         implicit_interface: true,
+        force_to_frest: false,
+        coupling_extra: String::new(),
         structure_parameters: vec![("cilium[1].theta0".to_owned(), 0.02)],
         recorded: vec![tip_y.clone()],
         every: 1,
