@@ -55,6 +55,22 @@ impl NewtonParameters {
         Ok(())
     }
 
+    /// Largest correction in units of the tolerances.
+    fn scaled_size(&self, delta: &[f64], rot: &[bool]) -> f64 {
+        let dt = self.displacement_tolerance / units::LENGTH;
+        delta
+            .iter()
+            .zip(rot)
+            .map(|(d, r)| {
+                if *r {
+                    d.abs() / self.rotation_tolerance
+                } else {
+                    d.abs() / dt
+                }
+            })
+            .fold(0.0, f64::max)
+    }
+
     fn residual_converged(&self, force: f64, moment: f64) -> bool {
         force <= self.force_tolerance && moment <= self.moment_tolerance
     }
@@ -76,6 +92,8 @@ impl NewtonParameters {
 pub struct SolveReport {
     /// Total Newton iterations.
     pub iterations: usize,
+    /// Jacobian factorisations (equal to `iterations` for full Newton).
+    pub factorisations: usize,
     /// Largest force residual at the last assembled iterate (N).
     pub force_residual: f64,
     /// Largest moment residual at the last assembled iterate (N·m).
@@ -112,6 +130,7 @@ impl Structure {
         let drive_full: Vec<f64> = self.drive.iter().map(|d| d.amplitude).collect();
         let mut report = SolveReport {
             iterations: 0,
+            factorisations: 0,
             force_residual: 0.0,
             moment_residual: 0.0,
         };
@@ -127,6 +146,7 @@ impl Structure {
             match self.newton_static(time, target, &drive_full, newton) {
                 Ok(r) => {
                     report.iterations += r.iterations;
+                    report.factorisations += r.factorisations;
                     report.force_residual = r.force_residual;
                     report.moment_residual = r.moment_residual;
                     lambda = target;
@@ -171,6 +191,7 @@ impl Structure {
         self.apply_increment(&rhs);
         Ok(SolveReport {
             iterations: 1,
+            factorisations: 1,
             force_residual: fr,
             moment_residual: mr,
         })
@@ -191,6 +212,7 @@ impl Structure {
         let mut asm = Assembly::default();
         let mut report = SolveReport {
             iterations: 0,
+            factorisations: 0,
             force_residual: 0.0,
             moment_residual: 0.0,
         };
@@ -216,6 +238,7 @@ impl Structure {
             asm.values = values;
             self.apply_increment(&rhs);
             report.iterations += 1;
+            report.factorisations += 1;
             if newton.converged(&rhs, &rot) {
                 return Ok(report);
             }
@@ -240,6 +263,7 @@ impl Structure {
 pub struct Bdf2 {
     newton: NewtonParameters,
     history: Option<History>,
+    reuse_tangent: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -256,7 +280,16 @@ impl Bdf2 {
         Ok(Bdf2 {
             newton,
             history: None,
+            reuse_tangent: true,
         })
+    }
+
+    /// Whether the factorised Jacobian is kept across iterations and steps (modified Newton,
+    /// default `true`). It is rebuilt when the step size changes, when an iteration contracts
+    /// the correction by less than a factor 4, or when a step fails with it.
+    pub fn with_tangent_reuse(mut self, reuse: bool) -> Self {
+        self.reuse_tangent = reuse;
+        self
     }
 
     /// Forget the history (next step is backward Euler), e.g. after the state was changed.
@@ -279,9 +312,14 @@ impl Bdf2 {
         step: f64,
         depth: usize,
     ) -> Result<SolveReport> {
-        match self.try_step(structure, time, step) {
-            Err(e @ AxonemeError::NewtonDiverged { .. }) if depth < 6 => {
-                let _ = e;
+        let attempt = match self.try_step(structure, time, step, self.reuse_tangent) {
+            Err(AxonemeError::NewtonDiverged { .. }) if self.reuse_tangent => {
+                self.try_step(structure, time, step, false)
+            }
+            other => other,
+        };
+        match attempt {
+            Err(AxonemeError::NewtonDiverged { .. }) if depth < 6 => {
                 let start = structure.configuration();
                 let v = structure.gather_velocity();
                 let history = self.history.clone();
@@ -290,6 +328,7 @@ impl Bdf2 {
                     self.step_split(structure, time + 0.5 * step, 0.5 * step, depth + 1)
                         .map(|b| SolveReport {
                             iterations: a.iterations + b.iterations,
+                            factorisations: a.factorisations + b.factorisations,
                             ..b
                         })
                 });
@@ -304,7 +343,13 @@ impl Bdf2 {
         }
     }
 
-    fn try_step(&mut self, structure: &mut Structure, time: f64, step: f64) -> Result<SolveReport> {
+    fn try_step(
+        &mut self,
+        structure: &mut Structure,
+        time: f64,
+        step: f64,
+        reuse: bool,
+    ) -> Result<SolveReport> {
         structure.ensure_dofs();
         let h = step / units::TIME;
         let t1 = (time + step) / units::TIME;
@@ -328,6 +373,7 @@ impl Bdf2 {
         let mut asm = Assembly::default();
         let mut report = SolveReport {
             iterations: 0,
+            factorisations: 0,
             force_residual: 0.0,
             moment_residual: 0.0,
         };
@@ -353,12 +399,17 @@ impl Bdf2 {
             }
         };
         let mut converged = false;
+        let coeffs = (cv * ca, cv);
+        // modified Newton: keep the factorised Jacobian while it contracts the corrections
+        let mut fresh_needed = !(reuse && structure.factor_coefficients() == Some(coeffs));
+        let mut previous: Option<f64> = None;
         for _ in 0..self.newton.max_iterations {
             let delta = structure.difference(&base);
             let v1 = velocity_of(&delta);
             let a1 = accel_of(&v1);
             structure.scatter_velocity(&v1);
-            structure.assemble(t1, true, cv * ca, cv, &mut asm)?;
+            let refresh = fresh_needed;
+            structure.assemble(t1, refresh, coeffs.0, coeffs.1, &mut asm)?;
             let mut rhs: Vec<f64> = (0..n)
                 .map(|g| asm.external[g] - asm.internal[g] - mass[g] * a1[g])
                 .collect();
@@ -366,23 +417,37 @@ impl Bdf2 {
             report.force_residual = fr;
             report.moment_residual = mr;
             if !all_finite(&rhs) {
-                structure.restore(&base);
-                structure.scatter_velocity(&v_n);
-                return Err(AxonemeError::NonFinite { time });
+                // a wild iterate: reported as divergence so the step is retried / split
+                report.force_residual = f64::NAN;
+                break;
             }
             if self.newton.residual_converged(fr, mr) {
                 converged = true;
                 break;
             }
-            let values = std::mem::take(&mut asm.values);
-            structure.solve(&values, &mut rhs, time)?;
-            asm.values = values;
+            if refresh {
+                if structure.factorise(&asm.values, coeffs, time).is_err() {
+                    break;
+                }
+                report.factorisations += 1;
+                fresh_needed = false;
+            }
+            if structure.solve_with_factor(&mut rhs, time).is_err() {
+                break;
+            }
             structure.apply_increment(&rhs);
             report.iterations += 1;
             if self.newton.converged(&rhs, &rot) {
                 converged = true;
                 break;
             }
+            let size = self.newton.scaled_size(&rhs, &rot);
+            if let Some(prev) = previous {
+                if !refresh && size > 0.25 * prev {
+                    fresh_needed = true;
+                }
+            }
+            previous = Some(size);
         }
         if !converged {
             structure.restore(&base);

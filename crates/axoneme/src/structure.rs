@@ -96,6 +96,8 @@ struct SparseSystem {
     symbolic: SymbolicSparseColMat<usize>,
     argsort: Argsort<usize>,
     lu: Option<SymbolicLu<usize>>,
+    /// Last numeric factorisation and the (mass, resistance) coefficients it was built with.
+    factor: Option<(Lu<usize, f64>, f64, f64)>,
 }
 
 impl std::fmt::Debug for SparseSystem {
@@ -638,6 +640,7 @@ impl Structure {
             symbolic,
             argsort,
             lu: None,
+            factor: None,
         });
         Ok(())
     }
@@ -724,13 +727,26 @@ impl Structure {
         Ok(())
     }
 
-    /// Solve `J δ = rhs` in place, `J` given by `values` in pattern order.
+    /// Factorise `J` (given by `values` in pattern order, assembled with coefficients
+    /// `(c_mass, c_res)`), keep the factorisation and solve `J δ = rhs` in place.
     pub(crate) fn solve(&mut self, values: &[f64], rhs: &mut [f64], time: f64) -> Result<()> {
+        self.factorise(values, (0.0, 0.0), time)?;
+        self.solve_with_factor(rhs, time)
+    }
+
+    /// Factorise and keep `J` assembled with coefficients `coeffs = (c_mass, c_res)`.
+    pub(crate) fn factorise(
+        &mut self,
+        values: &[f64],
+        coeffs: (f64, f64),
+        time: f64,
+    ) -> Result<()> {
         let sys = self.sparse.as_mut().ok_or(AxonemeError::SingularTangent {
             time,
             reason: "tangent not assembled".into(),
         })?;
         let singular = |e: String| AxonemeError::SingularTangent { time, reason: e };
+        sys.factor = None;
         let mat = SparseColMat::new_from_argsort(sys.symbolic.clone(), &sys.argsort, values)
             .map_err(|e| singular(format!("{e:?}")))?;
         if sys.lu.is_none() {
@@ -743,6 +759,26 @@ impl Structure {
             .ok_or_else(|| singular("no symbolic LU".into()))?;
         let lu =
             Lu::try_new_with_symbolic(sym, mat.as_ref()).map_err(|e| singular(format!("{e:?}")))?;
+        sys.factor = Some((lu, coeffs.0, coeffs.1));
+        Ok(())
+    }
+
+    /// Coefficients `(c_mass, c_res)` of the kept factorisation, if any.
+    pub(crate) fn factor_coefficients(&self) -> Option<(f64, f64)> {
+        self.sparse
+            .as_ref()
+            .and_then(|s| s.factor.as_ref())
+            .map(|(_, a, b)| (*a, *b))
+    }
+
+    /// Solve with the kept factorisation.
+    pub(crate) fn solve_with_factor(&self, rhs: &mut [f64], time: f64) -> Result<()> {
+        let singular = |e: String| AxonemeError::SingularTangent { time, reason: e };
+        let (lu, _, _) = self
+            .sparse
+            .as_ref()
+            .and_then(|s| s.factor.as_ref())
+            .ok_or_else(|| singular("no factorisation".into()))?;
         let n = rhs.len();
         let mut b = faer::MatMut::from_column_major_slice_mut(rhs, n, 1);
         use faer::linalg::solvers::SolveCore;

@@ -1,0 +1,90 @@
+//! One beat of the full axoneme (n_B = 20, 220 beams) in a resistive-force fluid, driven by a
+//! travelling dynein wave: wall time and Newton work of the implicit BDF2 integrator, and the
+//! step count of the paper's explicit RK2(3) on a short window, extrapolated to a beat.
+//!
+//! `cargo run --release -p metachron-axoneme --example beat -- [steps_per_beat] [beats]`
+
+use metachron_axoneme::{
+    Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters, Rk23,
+    Rk23Parameters,
+};
+use nalgebra::Matrix3;
+use std::f64::consts::PI;
+use std::time::Instant;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let steps: usize = args.next().map(|a| a.parse()).transpose()?.unwrap_or(200);
+    let beats: f64 = args.next().map(|a| a.parse()).transpose()?.unwrap_or(1.0);
+    let config = AxonemeConfig::paper();
+    let mut ax = Axoneme::new(&config)?;
+    // Resistive force theory drag per unit length, ζ = 4πμ/(ln(2L/a) + 1/2), μ = 1e-3 Pa s
+    // (Section 3.1.5), lumped on the centreline stations and treated implicitly.
+    let l = config.geometry.length;
+    let n = ax.station_count();
+    let ds = l / (n - 1) as f64;
+    let zeta = 4.0 * PI * 1e-3 / ((2.0 * l / (0.5 * config.geometry.cilium_diameter)).ln() + 0.5);
+    let loads: Vec<CentrelineLoad> = (0..n)
+        .map(|i| CentrelineLoad {
+            resistance: Matrix3::identity() * zeta * if i + 1 == n { 0.5 * ds } else { ds },
+            ..CentrelineLoad::zero()
+        })
+        .collect();
+    ax.set_centreline_loads(&loads)?;
+    // A travelling wave, 15 Hz: pairs 0-3 push, 5-8 pull (bending in the beat plane).
+    let f_beat = 15.0;
+    let mut dynein = DyneinForcing::off(n);
+    dynein.angular_frequency = 2.0 * PI * f_beat;
+    for (m, w) in dynein.waves.iter_mut().enumerate() {
+        let sign = match m {
+            0..=3 => 1.0,
+            4 => 0.0,
+            _ => -1.0,
+        };
+        w.amplitude.fill(sign * 1e-5);
+        w.wavenumber = 2.0 * PI / l;
+    }
+    ax.set_dynein(&dynein)?;
+    // Start from the equilibrium under the t = 0 forces (no impulsive onset of the motors).
+    let start = Instant::now();
+    let r = ax.solve_static(0.0, 4, &NewtonParameters::default())?;
+    println!(
+        "initial equilibrium: {} Newton iterations, {:.2} s",
+        r.iterations,
+        start.elapsed().as_secs_f64()
+    );
+    let period = 1.0 / f_beat;
+    let total = (steps as f64 * beats).round() as usize;
+    let dt = period / steps as f64;
+    let mut bdf = Bdf2::new(NewtonParameters::default())?;
+    let start = Instant::now();
+    let (mut its, mut facts) = (0, 0);
+    let mut max_tip: f64 = 0.0;
+    for k in 0..total {
+        let r = ax.step(&mut bdf, k as f64 * dt, dt)?;
+        its += r.iterations;
+        facts += r.factorisations;
+        max_tip = max_tip.max(ax.centreline()[n - 1].y.abs());
+    }
+    let wall = start.elapsed().as_secs_f64();
+    println!(
+        "BDF2: {total} steps ({steps} per beat), {its} Newton iterations, {facts} factorisations, {wall:.2} s wall = {:.2} s per beat; max |tip y| = {:.3e} m",
+        wall / beats,
+        max_tip
+    );
+    // The explicit reference on a short window from the current state.
+    let window = 2e-7;
+    let mut rk = Rk23::new(Rk23Parameters::paper(1e-8, 1e-6, 1e-10))?;
+    let t0 = total as f64 * dt;
+    let start = Instant::now();
+    rk.advance(ax.structure_mut(), t0, t0 + window)?;
+    let wall = start.elapsed().as_secs_f64();
+    println!(
+        "RK2(3), rel. tol 1e-3: {} steps ({} rejected) in {window:e} s, {wall:.2} s wall; extrapolated {:.2e} steps and {:.2e} s wall per beat",
+        rk.accepted,
+        rk.rejected,
+        rk.accepted as f64 * period / window,
+        wall * period / window
+    );
+    Ok(())
+}
