@@ -442,10 +442,11 @@ impl Bdf2 {
                 break;
             }
             let size = self.newton.scaled_size(&rhs, &rot);
-            if let Some(prev) = previous {
-                if !refresh && size > 0.25 * prev {
-                    fresh_needed = true;
-                }
+            if let Some(prev) = previous
+                && !refresh
+                && size > 0.25 * prev
+            {
+                fresh_needed = true;
             }
             previous = Some(size);
         }
