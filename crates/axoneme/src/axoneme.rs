@@ -76,6 +76,10 @@ pub struct Axoneme {
     sheath_nodes: Vec<Vec<usize>>,
     section: BeamSection,
     link_stations: Vec<f64>,
+    /// Phases φ^(m) of the nine waves as set by [`Axoneme::set_dynein`] (rad).
+    wave_phases: [f64; DOUBLETS],
+    /// Cilium phase offset added to every wave (rad), adapted by Section 5's rule.
+    phase_offset: f64,
 }
 
 fn ring_angle(m: usize) -> f64 {
@@ -245,6 +249,8 @@ impl Axoneme {
             sheath_nodes,
             section,
             link_stations,
+            wave_phases: [0.0; DOUBLETS],
+            phase_offset: 0.0,
         })
     }
 
@@ -338,6 +344,10 @@ impl Axoneme {
                 },
             )?);
         }
+        for (p, w) in self.wave_phases.iter_mut().zip(&forcing.waves) {
+            *p = w.phase;
+        }
+        let offset = self.phase_offset;
         let s = &mut self.structure;
         s.drive_frequency = forcing.angular_frequency * units::TIME;
         let stations: Vec<(usize, f64)> = s
@@ -349,9 +359,101 @@ impl Axoneme {
             let w = &forcing.waves[pair];
             drive.amplitude = splines[pair].eval(sarc) / units::FORCE_PER_LENGTH;
             drive.wavenumber = w.wavenumber / units::WAVENUMBER;
-            drive.phase = w.phase;
+            drive.phase = w.phase + offset;
         }
         Ok(())
+    }
+
+    /// The cilium's phase offset φ added to all nine waves (rad).
+    pub fn phase(&self) -> f64 {
+        self.phase_offset
+    }
+
+    /// Set the cilium's phase offset φ (rad), added to every wave's `φ^(m)`.
+    pub fn set_phase(&mut self, phase: f64) -> Result<()> {
+        if !phase.is_finite() {
+            return Err(AxonemeError::InvalidParameter {
+                name: "phase",
+                value: phase,
+                reason: "must be finite",
+            });
+        }
+        self.phase_offset = phase;
+        let s = &mut self.structure;
+        let pairs: Vec<usize> = s.dyneins().iter().map(|d| d.pair).collect();
+        for (pair, drive) in pairs.into_iter().zip(s.drive.iter_mut()) {
+            drive.phase = self.wave_phases[pair] + phase;
+        }
+        Ok(())
+    }
+
+    /// Distances `|x₂ - x₁|` between the attachment points of every dynein station (m), in
+    /// station order; pass the values of the previous step to [`Axoneme::dynein_work`].
+    pub fn attachment_distances(&self) -> Vec<f64> {
+        let s = &self.structure;
+        s.dyneins()
+            .iter()
+            .map(|d| {
+                let pa = s.position(d.a.nodes[0]) * d.a.weights[0]
+                    + s.position(d.a.nodes[1]) * d.a.weights[1];
+                let pb = s.position(d.b.nodes[0]) * d.b.weights[0]
+                    + s.position(d.b.nodes[1]) * d.b.weights[1];
+                (pb - pa).norm()
+            })
+            .collect()
+    }
+
+    /// Dynein work `W(φ)` (J) and `W'(φ)` (J/rad) of Section 5 for the step from `time` (s)
+    /// to `time + step`, between the attachment distances `previous` (from
+    /// [`Axoneme::attachment_distances`] at `time`) and the current ones, for the cilium phase
+    /// offset `phase` (rad).
+    pub fn dynein_work(
+        &self,
+        previous: &[f64],
+        time: f64,
+        step: f64,
+        phase: f64,
+    ) -> Result<(f64, f64)> {
+        let now = self.attachment_distances();
+        if previous.len() != now.len() {
+            return Err(AxonemeError::LengthMismatch {
+                name: "previous attachment distances",
+                expected: now.len(),
+                actual: previous.len(),
+            });
+        }
+        let s = &self.structure;
+        let omega = s.drive_frequency / units::TIME;
+        let (mut alpha, mut beta) = (0.0, 0.0);
+        for ((d, drive), (d1, d0)) in s
+            .dyneins()
+            .iter()
+            .zip(&s.drive)
+            .zip(now.iter().zip(previous))
+        {
+            let p = drive.amplitude * units::FORCE_PER_LENGTH;
+            let k = drive.wavenumber / units::LENGTH;
+            let sarc = d.arc_length * units::LENGTH;
+            let trib = d.tributary_length * units::LENGTH;
+            let base = drive.phase - self.phase_offset;
+            let (c, sn) =
+                crate::phase::weighted_cos_sin(k * sarc - omega * time + base, omega * step);
+            let w = p * trib * (d1 - d0);
+            alpha += w * c;
+            beta += w * sn;
+        }
+        let (sp, cp) = phase.sin_cos();
+        Ok((alpha * cp - beta * sp, -alpha * sp - beta * cp))
+    }
+
+    /// Apply Section 5's update to the cilium phase after a step from `time` by `step` whose
+    /// starting attachment distances were `previous`; returns `(new phase, W at the old phase)`.
+    pub fn adapt_phase(&mut self, previous: &[f64], time: f64, step: f64) -> Result<(f64, f64)> {
+        let phi = self.phase_offset;
+        let (w, dw) = self.dynein_work(previous, time, step, phi)?;
+        let next = crate::phase::paper_phase_update(phi, w, dw)?;
+        self.set_phase(next)?;
+        Ok((next, w))
     }
 
     /// Set the loads on the n_B + 1 centreline stations (base first; the base entry acts on

@@ -15,6 +15,7 @@ pub mod axoneme;
 pub mod config;
 pub mod element;
 pub mod error;
+pub mod phase;
 pub mod rotation;
 pub mod section;
 pub mod solver;

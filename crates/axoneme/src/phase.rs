@@ -1,0 +1,84 @@
+//! Phase adaptation of Section 5: the cilium's dynein phase is shifted each step to reduce the
+//! work the motors spend against the fluid.
+//!
+//! Between states `Xⁿ`, `Xⁿ⁺¹` a step `Δt` apart, the dynein work for a phase `φ` is
+//!
+//! `W(φ) = ∫₀¹ ∫₀ᴸ p(s) cos(k s - ω(tⁿ + ξΔt) + φ_m + φ) [dⁿ⁺¹(s) - dⁿ(s)] ξ ds dξ`,
+//!
+//! summed over the nine doublet pairs m, with `d = |x₂ - x₁|` the distance between the pair's
+//! attachment points (the paper's bracket; `t^n + ξ t^{n+1}` in the printed formula is read as
+//! `tⁿ + ξΔt`). The arc-length integral is the sum over the link stations with their tributary
+//! lengths; the `ξ` integral is evaluated exactly (W is `α cos φ - β sin φ`). The paper's update
+//! `φⁿ⁺¹ = ½ (φ W' - 2W)/(φ W' - W) φ` minimises a W assumed quadratic in φ and leaves φ
+//! unchanged where `W' = 0`.
+
+use crate::error::{AxonemeError, Result};
+
+/// `∫₀¹ ξ cos(a - bξ) dξ` and `∫₀¹ ξ sin(a - bξ) dξ`.
+pub(crate) fn weighted_cos_sin(a: f64, b: f64) -> (f64, f64) {
+    // ∫₀¹ ξ e^{i(a - bξ)} dξ = e^{ia} I(b), I(b) = ∫₀¹ ξ e^{-ibξ} dξ.
+    let (ir, ii) = if b.abs() < 1e-3 {
+        // series: I = 1/2 - i b/3 - b²/8 + i b³/30
+        (0.5 - b * b / 8.0, -b / 3.0 + b * b * b / 30.0)
+    } else {
+        // I = [e^{-ib}(1 + ib) - 1]/b²
+        let (s, c) = b.sin_cos();
+        let re = c + b * s - 1.0;
+        let im = -s + b * c;
+        (re / (b * b), im / (b * b))
+    };
+    let (sa, ca) = a.sin_cos();
+    // e^{ia} I = (ca + i sa)(ir + i ii)
+    (ca * ir - sa * ii, sa * ir + ca * ii)
+}
+
+/// The paper's phase update `φⁿ⁺¹ = ½ (φ W' - 2W)/(φ W' - W) φ` (Section 5), with `w = W(φ)`,
+/// `dw = W'(φ)`. Returns `phi` unchanged where the update is undefined (zero denominator).
+pub fn paper_phase_update(phi: f64, w: f64, dw: f64) -> Result<f64> {
+    if !(phi.is_finite() && w.is_finite() && dw.is_finite()) {
+        return Err(AxonemeError::InvalidParameter {
+            name: "phase update input",
+            value: f64::NAN,
+            reason: "must be finite",
+        });
+    }
+    let den = phi * dw - w;
+    if den == 0.0 || phi == 0.0 && dw == 0.0 {
+        return Ok(phi);
+    }
+    Ok(0.5 * (phi * dw - 2.0 * w) / den * phi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn xi_integrals_match_quadrature() {
+        for (a, b) in [(0.3, 0.0), (1.2, 1e-4), (-2.0, 0.7), (0.5, 5.0)] {
+            let n = 20000;
+            let (mut c, mut s) = (0.0, 0.0);
+            for k in 0..n {
+                let x = (k as f64 + 0.5) / n as f64;
+                c += x * (a - b * x).cos() / n as f64;
+                s += x * (a - b * x).sin() / n as f64;
+            }
+            let (ce, se) = weighted_cos_sin(a, b);
+            assert!((c - ce).abs() < 1e-8 && (s - se).abs() < 1e-8, "{a} {b}");
+        }
+    }
+
+    #[test]
+    fn update_is_stationary_where_work_is_stationary() {
+        assert_eq!(paper_phase_update(0.7, 2.0, 0.0).unwrap(), 0.7);
+        // W = c φ²: the update jumps to the minimiser φ = 0
+        let (c, phi) = (3.0, 0.4);
+        assert!(
+            paper_phase_update(phi, c * phi * phi, 2.0 * c * phi)
+                .unwrap()
+                .abs()
+                < 1e-15
+        );
+        assert!(paper_phase_update(f64::NAN, 1.0, 1.0).is_err());
+    }
+}
