@@ -72,11 +72,14 @@ fn main() {
         times.push(t.elapsed().as_secs_f64());
     }
     let tp = median(times);
-    // Bytes moved per cell by one solve: rhs read (8) and solution write (8); the half spectrum
-    // (nz/2+1 of nz complex = 8.14 B per cell) written and read in phase 1/2, written, swept twice
-    // and read in phase 2/3 (5 passes), the Thomas coefficients (4.07 B) written and read.
+    // Bytes moved per cell by one solve (DRAM traffic of the algorithm, plane-local FFT work
+    // stays in cache): right-hand side read and solution written (8 + 8); the half spectrum
+    // (nz/2+1 of nz complex values: 8.14 B per cell) written by the forward transforms, read
+    // and written by the forward sweep, read and written by the backward sweep, read by the
+    // inverse transforms (6 passes); the Thomas coefficients (4.07 B) written and read.
     let half = 16.0 * (gp.nz / 2 + 1) as f64 / gp.nz as f64;
-    let bytes_per_cell = 16.0 + 7.0 * half + 2.0 * half / 2.0;
+    let bytes_per_cell = 16.0 + 6.0 * half + 2.0 * half / 2.0;
+    println!("poisson_bytes_per_cell_moved {bytes_per_cell:.1}");
     println!("poisson_s {tp:.4}");
     let rms = (phi.data().iter().map(|x| x * x).sum::<f64>() / phi.data().len() as f64).sqrt();
     println!("poisson_checksum {rms:.12e}");
