@@ -80,12 +80,16 @@ pub struct IntegrationParameters {
     /// A node speed above this is reported as blow-up \[m/s\]. Preset `1.0` m/s, about 1000 times
     /// the tip speed of the airway beat (2 pi f L = 6e-4 m/s).
     pub max_node_speed: f64,
-    /// Rotate each node's resistance tensor R with the node's tangent over the step,
-    /// R(theta) = Q R Q^T, inside the implicit solve. For resistive-force drag (a tensor of
-    /// the form zeta_t t t^T + zeta_n (I - t t^T) on a fixed node share) this makes the lagged
-    /// R exact and the implicit-resistance coupling as accurate as a monolithic solve
-    /// (second order); for other fluids it is the frame-indifferent extrapolation of their
-    /// estimate. Preset `true`.
+    /// Rotate each node's resistance tensor R, inside the implicit solve, from the orientation
+    /// it was evaluated at to the node's tangent at the end of the step, R(theta) = Q R Q^T.
+    /// The orientation is R's own principal axis nearest the node tangent at the start of the
+    /// step, so an R from the start of the step (one Gauss-Seidel pass) is rotated by the
+    /// tangent's rotation over the step and an R already evaluated at the end of the step
+    /// (strong coupling iterating with rollback) is not rotated again. For resistive-force
+    /// drag (a tensor of the form zeta_t t t^T + zeta_n (I - t t^T) on a fixed node share)
+    /// this makes the lagged R exact and the implicit-resistance coupling as accurate as a
+    /// monolithic solve (second order); for other fluids it is the frame-indifferent
+    /// extrapolation of their estimate. Preset `true`.
     pub corotate_resistance: bool,
 }
 

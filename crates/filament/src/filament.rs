@@ -28,8 +28,10 @@
 //! $t^{n+1}$: the step is fully implicit, so a resistance $R$ passed in by the fluid damps the
 //! stiff bending modes unconditionally. With
 //! [`IntegrationParameters::corotate_resistance`](crate::IntegrationParameters) each node's
-//! $R_i$ is rotated with the node tangent over the step, $R_i(\theta) = Q R_i Q^{\mathsf T}$,
-//! which removes the one-step geometry lag of a fluid resistance (exact for RFT). Newton's
+//! $R_i$ is rotated from the orientation it was evaluated at (its principal axis nearest the
+//! node tangent) to the node tangent at $t^{n+1}$, $R_i(\theta) = Q R_i Q^{\mathsf T}$, which
+//! removes the one-step geometry lag of a fluid resistance (exact for RFT) and leaves an
+//! $R$ already evaluated at the end of the step (strong coupling) unrotated. Newton's
 //! method (damped to at most 0.5 rad per iteration) runs on the $N$ angles with the exact
 //! Jacobian, dense $N\times N$.
 
@@ -547,8 +549,10 @@ impl Filament {
                 let r = &r[i];
                 let mut r = [[r[0][0], r[0][1]], [r[1][0], r[1][1]]];
                 if corotate {
-                    // R(theta) = Q R Q^T, Q the rotation of the node tangent over the step.
-                    let (sn, cs) = (node_angle(theta, i) - node_angle(&state.angles, i)).sin_cos();
+                    // R(theta) = Q R Q^T, Q the rotation from the orientation R was evaluated
+                    // at to the node tangent at t^{n+1}.
+                    let seen = resistance_axis(&r, node_angle(&state.angles, i));
+                    let (sn, cs) = (node_angle(theta, i) - seen).sin_cos();
                     let q = [[cs, -sn], [sn, cs]];
                     let mut qr = [[0.0; 2]; 2];
                     for a in 0..2 {
@@ -636,6 +640,25 @@ impl Filament {
             }
         }
     }
+}
+
+/// The node tangent angle a resistance tensor `r` (its x-y block) was evaluated at: the angle
+/// of one of its principal axes, the one closest to `guess` (mod pi/2), the node's tangent at
+/// the start of the step. For a slender-body drag R = l [zeta_t t t^T + zeta_n (I - t t^T)]
+/// the principal axes are the tangent t and the normal, so this recovers t whether the fluid
+/// saw the start-of-step geometry (a Gauss-Seidel pass: then it equals `guess`) or an
+/// iterate at the end of the step (strong coupling with rollback: then co-rotating from
+/// `guess` would rotate R twice). An isotropic R has no axis; then `guess`.
+fn resistance_axis(r: &[[f64; 2]; 2], guess: f64) -> f64 {
+    let (d, b) = (r[0][0] - r[1][1], 0.5 * (r[0][1] + r[1][0]));
+    let anisotropy = d.hypot(2.0 * b);
+    if anisotropy <= 1e-12 * (r[0][0].abs() + r[1][1].abs()) {
+        return guess;
+    }
+    // Principal angle psi, defined mod pi/2 as an axis of either eigenvalue.
+    let psi = 0.5 * (2.0 * b).atan2(d);
+    let quarter = std::f64::consts::FRAC_PI_2;
+    psi + ((guess - psi) / quarter).round() * quarter
 }
 
 /// Tangent angle of node `i` (1 ..= N): the direction of the chord r_{i+1} - r_{i-1}, i.e. the
