@@ -44,6 +44,37 @@ pub fn fmu(name: &str) -> PathBuf {
     path
 }
 
+/// The Python interpreter of `METACHRON_PYTHON`, checked to import `modules` (e.g. `fmpy`,
+/// `pythonfmu`); panics with instructions when it is unset or lacks one of them (the checks
+/// that need Python fail rather than skip).
+pub fn python(modules: &[&str]) -> PathBuf {
+    let hint = "set METACHRON_PYTHON to a Python with the pinned packages of \
+                tests/fmpy/requirements.txt, e.g. `python3 -m venv .venv && .venv/bin/pip \
+                install -r tests/fmpy/requirements.txt` in the repository root, then \
+                `METACHRON_PYTHON=$PWD/.venv/bin/python cargo test -p metachron-cilia-tests` \
+                (tests/run.sh does this)";
+    let Some(python) = std::env::var_os("METACHRON_PYTHON").map(PathBuf::from) else {
+        panic!("METACHRON_PYTHON is not set: {hint}");
+    };
+    for module in modules {
+        let status = std::process::Command::new(&python)
+            .args(["-c", &format!("import {module}")])
+            .status()
+            .unwrap_or_else(|e| {
+                panic!(
+                    "cannot run METACHRON_PYTHON={}: {e}; {hint}",
+                    python.display()
+                )
+            });
+        assert!(
+            status.success(),
+            "METACHRON_PYTHON={} cannot import {module}: {hint}",
+            python.display()
+        );
+    }
+    python
+}
+
 /// The physical parameters the FMUs were packaged with, read from their resource files
 /// (`fmu/filament/resources/single/config.toml`, `fmu/rft/resources/single/config.toml`), so
 /// that the analytic predictions use exactly the packaged values.

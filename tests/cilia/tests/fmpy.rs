@@ -1,0 +1,57 @@
+//! The independent check: fmpy's FMU2Slave couples the same FMUs of the cilia beat
+//! (`examples/scenarios/cilia-beat.toml`: `Filament` + `Rft`, 5 cycles at 200 steps per cycle)
+//! by Gauss-Seidel in the same order and on the same time grid (`examples/fmpy/couple_cilia.py`),
+//! and must agree with `metachron` to a relative 1e-9 on every recorded output.
+//!
+//! Needs `METACHRON_PYTHON`: a Python with fmpy 0.3.32 (`tests/run.sh` sets it to its venv),
+//! e.g. `python3 -m venv .venv && .venv/bin/pip install -r tests/fmpy/requirements.txt`,
+//! then `METACHRON_PYTHON=$PWD/.venv/bin/python cargo test -p metachron-cilia-tests`.
+
+use metachron::Scenario;
+use metachron_cilia_tests::{Run, fmu, max_relative_difference, python, read_csv, repo_root, run};
+
+#[test]
+fn fmpy_gauss_seidel_agrees_with_metachron_to_1e_9() {
+    let python = python(&["fmpy"]);
+    fmu("Filament");
+    fmu("Rft");
+    let root = repo_root();
+    let file = root.join("examples/scenarios/cilia-beat.toml");
+    let ours = run(Scenario::from_file(&file).expect("scenario")).completed();
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("fmpy.csv");
+    let output = std::process::Command::new(&python)
+        .arg(root.join("examples/fmpy/couple_cilia.py"))
+        .arg(&file)
+        .arg("--out")
+        .arg(&csv)
+        .current_dir(&root)
+        .output()
+        .expect("python runs");
+    assert!(
+        output.status.success(),
+        "couple_cilia.py failed:\n{}\n{}",
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let (header, rows) = read_csv(&csv);
+    assert_eq!(header[1..], ours.columns[..], "same columns");
+    let theirs = Run {
+        columns: header[1..].to_vec(),
+        rows,
+        summary: ours.summary.clone(),
+        error: None,
+    };
+    assert_eq!(
+        theirs.rows.len(),
+        5 * 50 + 1,
+        "rows: 50 per cycle and t = 0"
+    );
+    let worst = max_relative_difference(&ours, &theirs, &ours.columns);
+    println!(
+        "fmpy vs metachron: {} rows x {} columns, largest relative difference {worst:e}",
+        ours.rows.len(),
+        ours.columns.len()
+    );
+    assert!(worst <= 1e-9, "largest relative difference {worst:e}");
+}
