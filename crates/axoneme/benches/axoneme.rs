@@ -28,7 +28,11 @@ fn beating(ax: &Axoneme) -> DyneinForcing {
     let mut d = DyneinForcing::off(ax.station_count());
     d.angular_frequency = 2.0 * std::f64::consts::PI * 15.0;
     for (m, w) in d.waves.iter_mut().enumerate() {
-        w.amplitude.fill(if m < 4 { 2e-6 } else { -2e-6 });
+        w.amplitude.fill(match m {
+            0..=3 => 1e-5,
+            4 => 0.0,
+            _ => -1e-5,
+        });
         w.wavenumber = 2.0 * std::f64::consts::PI / ax.config().geometry.length;
     }
     d
@@ -46,6 +50,9 @@ fn bench(c: &mut Criterion) {
     let mut ax = Axoneme::new(&AxonemeConfig::paper()).unwrap();
     ax.set_centreline_loads(&loads).unwrap();
     ax.set_dynein(&beating(&ax)).unwrap();
+    // start from the equilibrium under the t = 0 forces (no impulsive onset of the motors)
+    ax.solve_static(0.0, 4, &NewtonParameters::default())
+        .unwrap();
     let mut bdf = Bdf2::new(NewtonParameters::default()).unwrap();
     let dt = 1.0 / 15.0 / 200.0;
     let mut t = 0.0;

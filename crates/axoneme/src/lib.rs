@@ -8,7 +8,33 @@
 //! micrometres, piconewtons and milliseconds (converted in [`units`] only).
 //!
 //! Module order is dependency order: units → rotations → elements → sections → structure →
-//! solvers → axoneme geometry and forcing.
+//! solvers → spline → configuration → phase adaptation → axoneme.
+//!
+//! ```
+//! use metachron_axoneme::{Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters};
+//! use nalgebra::Matrix3;
+//!
+//! let mut config = AxonemeConfig::paper(); // Table 1, Sections 3.1 and 5
+//! config.elements_per_microtubule = 4; // (20 in the paper)
+//! let mut axoneme = Axoneme::new(&config)?;
+//! // drag on every centreline station, treated implicitly: F = F_n - R (v - v_n)
+//! let loads = vec![
+//!     CentrelineLoad { resistance: Matrix3::identity() * 1e-9, ..CentrelineLoad::zero() };
+//!     axoneme.station_count()
+//! ];
+//! axoneme.set_centreline_loads(&loads)?;
+//! // eq. 12 on pair 0: p(s) = 1e-6 N/m, k = 0, ω = 2π·15 rad/s
+//! let mut dynein = DyneinForcing::off(axoneme.station_count());
+//! dynein.angular_frequency = 2.0 * std::f64::consts::PI * 15.0;
+//! dynein.waves[0].amplitude.fill(1e-6);
+//! axoneme.set_dynein(&dynein)?;
+//! let mut bdf2 = Bdf2::new(NewtonParameters::default())?;
+//! axoneme.step(&mut bdf2, 0.0, 1e-4)?;
+//! let tip = *axoneme.centreline().last().unwrap(); // m, average of the 11 microtubules
+//! let tip_velocity = *axoneme.centreline_velocity().last().unwrap(); // m/s
+//! assert!(tip.x > 6.9e-6 && tip_velocity.norm().is_finite());
+//! # Ok::<(), metachron_axoneme::AxonemeError>(())
+//! ```
 #![forbid(unsafe_code)]
 
 pub mod axoneme;

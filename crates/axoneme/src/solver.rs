@@ -403,12 +403,13 @@ impl Bdf2 {
         // modified Newton: keep the factorised Jacobian while it contracts the corrections
         let mut fresh_needed = !(reuse && structure.factor_coefficients() == Some(coeffs));
         let mut previous: Option<f64> = None;
+        let mut initial: Option<f64> = None;
         for _ in 0..self.newton.max_iterations {
             let delta = structure.difference(&base);
             let v1 = velocity_of(&delta);
             let a1 = accel_of(&v1);
             structure.scatter_velocity(&v1);
-            let refresh = fresh_needed;
+            let refresh = fresh_needed || !reuse;
             structure.assemble(t1, refresh, coeffs.0, coeffs.1, &mut asm)?;
             let mut rhs: Vec<f64> = (0..n)
                 .map(|g| asm.external[g] - asm.internal[g] - mass[g] * a1[g])
@@ -416,6 +417,13 @@ impl Bdf2 {
             let (fr, mr) = structure.residual_norms(&rhs, &rot);
             report.force_residual = fr;
             report.moment_residual = mr;
+            // a kept Jacobian that lets the residual grow is abandoned at once (the caller
+            // retries the step with full Newton)
+            match initial {
+                None => initial = Some(fr),
+                Some(r0) if reuse && fr > 100.0 * r0 => break,
+                _ => {}
+            }
             if !all_finite(&rhs) {
                 // a wild iterate: reported as divergence so the step is retried / split
                 report.force_residual = f64::NAN;

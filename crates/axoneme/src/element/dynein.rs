@@ -75,3 +75,45 @@ impl DyneinPair {
         f
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tangent_matches_finite_differences() {
+        let mut x = vec![
+            Vector3::new(0.0, 0.0, 0.0),
+            Vector3::new(0.35, 0.01, -0.02),
+            Vector3::new(0.01, 0.058, 0.003),
+            Vector3::new(0.36, 0.07, -0.01),
+        ];
+        let d = DyneinPair {
+            a: Anchor::between(0, 1, 0.3),
+            b: Anchor::between(2, 3, 0.3),
+            pair: 0,
+            arc_length: 0.1,
+            tributary_length: 0.0875,
+        };
+        let mut k = LocalMatrix::zeros();
+        d.evaluate(&x, 1.7, Some(&mut k));
+        let h = 1e-7;
+        let mut worst: f64 = 0.0;
+        for col in 0..12 {
+            let (node, c) = (col / 3, col % 3);
+            let x0 = x[node];
+            x[node][c] += h;
+            let fp = d.evaluate(&x, 1.7, None);
+            x[node] = x0;
+            x[node][c] -= h;
+            let fm = d.evaluate(&x, 1.7, None);
+            x[node] = x0;
+            worst = worst.max(((fp - fm) / (2.0 * h) - k.column(col)).amax());
+        }
+        assert!(
+            worst < 1e-6 * k.amax(),
+            "tangent error {worst:e} of {:e}",
+            k.amax()
+        );
+    }
+}

@@ -157,3 +157,58 @@ impl SlidingLink {
         g * (k * delta)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rotation::exp;
+
+    /// Analytic tangent against central differences of the force, at a deformed state.
+    #[test]
+    fn tangent_matches_finite_differences() {
+        let mut x = vec![
+            Vector3::new(0.0, 0.0, 0.0),
+            Vector3::new(0.35, 0.01, -0.02),
+            Vector3::new(0.01, 0.058, 0.003),
+            Vector3::new(0.36, 0.07, -0.01),
+        ];
+        let mut r: Vec<Rotation3<f64>> = [0.1, -0.2, 0.15, 0.3]
+            .iter()
+            .map(|a| exp(&Vector3::new(0.5 * a, -a, 0.7 * a)))
+            .collect();
+        let link = SlidingLink {
+            a: Anchor::between(0, 1, 0.3),
+            b: Anchor::between(2, 3, 0.3),
+            stiffness: 2e3,
+            reference: -0.01,
+        };
+        let mut k = SlidingMatrix::zeros();
+        link.evaluate(&x, &r, Some(&mut k));
+        let h = 1e-6;
+        let mut worst: f64 = 0.0;
+        for col in 0..24 {
+            let (node, c) = (col / 6, col % 6);
+            let mut fd = [SlidingVector::zeros(), SlidingVector::zeros()];
+            for (i, sign) in [1.0, -1.0].iter().enumerate() {
+                let (x0, r0) = (x[node], r[node]);
+                if c < 3 {
+                    x[node][c] += sign * h;
+                } else {
+                    let mut w = Vector3::zeros();
+                    w[c - 3] = sign * h;
+                    r[node] = exp(&w) * r0;
+                }
+                fd[i] = link.evaluate(&x, &r, None);
+                x[node] = x0;
+                r[node] = r0;
+            }
+            let d = (fd[0] - fd[1]) / (2.0 * h);
+            worst = worst.max((d - k.column(col)).amax());
+        }
+        assert!(
+            worst < 1e-6 * k.amax(),
+            "tangent error {worst:e} of {:e}",
+            k.amax()
+        );
+    }
+}
