@@ -10,9 +10,15 @@
 //! cilium) makes the orders approach 2 from below; the in-process study of
 //! `crates/filament/tests/convergence.rs` starts from a moving state and sees 2.05.
 
-use metachron_cilia_tests::{CiliaScenario, Packaged, Run, fmu, max_distance, positions};
+use metachron_cilia_tests::{
+    Algorithm, CiliaScenario, Packaged, Run, fmu, max_distance, positions,
+};
 
 fn beat(steps_per_cycle: u64, cycles: u64) -> Run {
+    beat_with(Algorithm::GaussSeidel, steps_per_cycle, cycles)
+}
+
+fn beat_with(algorithm: Algorithm, steps_per_cycle: u64, cycles: u64) -> Run {
     let nodes = Packaged::read().nodes();
     let mut s = CiliaScenario::beat(
         fmu("Filament"),
@@ -22,6 +28,7 @@ fn beat(steps_per_cycle: u64, cycles: u64) -> Run {
         positions(1, nodes),
     );
     s.every = steps_per_cycle;
+    s.algorithm = algorithm;
     s.run().completed()
 }
 
@@ -54,4 +61,43 @@ fn gauss_seidel_with_the_implicit_interface_is_second_order() {
         (finest - 2.0).abs() < 0.1,
         "observed order {finest} on the finest pair ({orders:?})"
     );
+}
+
+/// Aitken strong coupling iterates each step with rollback until the interface inputs (`r`,
+/// `v` of the fluid; `Frest`, `R` of the structure) stop changing, so the structure sees `R` at
+/// the end of the step. It must not rotate that `R` again (the co-rotation starts from the
+/// orientation `R` was evaluated at): then the converged step is the monolithic one, second
+/// order and equal to the Gauss-Seidel pass, which is exact for RFT. Rotating it from the
+/// start-of-step tangent made Aitken first order (error / L 7.3e-3 at 200 steps per cycle over
+/// the third cycle, against 2.4e-4).
+#[test]
+fn aitken_with_the_implicit_interface_is_second_order_and_equals_gauss_seidel() {
+    let p = Packaged::read();
+    let names = positions(1, p.nodes());
+    let reference = beat(51_200, 1);
+    let steps = [200, 400, 800];
+    let mut errors = Vec::new();
+    for &n in &steps {
+        let aitken = beat_with(Algorithm::Aitken, n, 1);
+        let gs = beat(n, 1);
+        let gap = max_distance(&aitken, &gs, &names) / p.filament.length;
+        let e = max_distance(&aitken, &reference, &names) / p.filament.length;
+        println!(
+            "aitken, {n:4} steps/cycle: {:.2} iterations per step, error / L {e:.3e}, \
+             distance from gauss-seidel / L {gap:.1e}",
+            aitken.summary.iterations as f64 / aitken.summary.steps as f64
+        );
+        assert!(
+            gap < 1e-3 * e,
+            "aitken differs from gauss-seidel by {gap:e} L, error {e:e} L"
+        );
+        errors.push(e);
+    }
+    for w in errors.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!(
+            (order - 2.0).abs() < 0.2,
+            "observed order {order} ({errors:?})"
+        );
+    }
 }
