@@ -58,7 +58,7 @@ impl NodalLoad {
     }
 
     /// A pure force (N).
-    pub fn force(force: Vector3<f64>) -> Self {
+    pub fn from_force(force: Vector3<f64>) -> Self {
         NodalLoad {
             force,
             ..Self::zero()

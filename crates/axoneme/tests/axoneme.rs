@@ -27,7 +27,7 @@ fn spring_extension_under_axial_and_oblique_load() {
     s.fix_dofs(b, [false, true, true, false, false, false])
         .unwrap();
     let f = 6e-12; // one dynein's force, Section 3.1.3
-    s.set_load(b, NodalLoad::force(Vector3::new(f, 0.0, 0.0)))
+    s.set_load(b, NodalLoad::from_force(Vector3::new(f, 0.0, 0.0)))
         .unwrap();
     s.solve_static(0.0, 1, &newton()).unwrap();
     let ext = s.position(b).x - 60e-9;
@@ -61,7 +61,7 @@ fn spring_extension_under_axial_and_oblique_load() {
                 .unwrap();
         }
     }
-    s.set_load(c, NodalLoad::force(dir * f)).unwrap();
+    s.set_load(c, NodalLoad::from_force(dir * f)).unwrap();
     s.solve_static(0.0, 1, &newton()).unwrap();
     let ext = (s.position(c) - dir * 90e-9).dot(&dir);
     let exact = f * (1.0 / k1 + 1.0 / k2);
@@ -250,4 +250,29 @@ fn uniform_dynein_shear_bends_axoneme_to_sliding_filament_curvature() {
     );
     assert!(tip_paper.abs() < tip.abs() && tip_weak.abs() < tip_paper.abs());
     assert!(tip_free.abs() < tip_weak.abs());
+}
+
+#[test]
+fn rigid_rotation_of_deformed_axoneme_leaves_its_strain_energy_unchanged() {
+    // Every element (beams, link springs, sliding links, membrane) is frame invariant.
+    let mut c = AxonemeConfig::paper();
+    c.elements_per_microtubule = 5;
+    let mut ax = Axoneme::new(&c).unwrap();
+    let mut d = DyneinForcing::off(ax.station_count());
+    d.waves[0].amplitude.fill(2e-6);
+    d.waves[3].amplitude.fill(-1e-6);
+    ax.set_dynein(&d).unwrap();
+    ax.solve_static(0.0, 1, &newton()).unwrap();
+    let e0 = ax.structure().strain_energy();
+    let q = nalgebra::Rotation3::from_scaled_axis(Vector3::new(1.1, -0.6, 2.4));
+    let s = ax.structure_mut();
+    for node in 0..s.node_count() {
+        let (x, r) = (s.position(node), s.rotation(node));
+        s.set_configuration(node, q * x + Vector3::new(3e-6, 0.0, -1e-6), q * r)
+            .unwrap();
+    }
+    let e1 = ax.structure().strain_energy();
+    println!("axoneme strain energy {e0:e} J, after a rigid rotation of 2.7 rad {e1:e} J");
+    assert!(e0 > 0.0);
+    assert!((e1 - e0).abs() < 1e-9 * e0);
 }

@@ -69,7 +69,7 @@ fn cantilever_tip_load_matches_timoshenko_formula() {
         for n in [1, 4, 20] {
             let (mut s, tip) =
                 cantilever(n, kind, &sec, ShearCorrection::ResidualBendingFlexibility);
-            s.set_load(tip, NodalLoad::force(Vector3::new(0.0, p, 0.0)))
+            s.set_load(tip, NodalLoad::from_force(Vector3::new(0.0, p, 0.0)))
                 .unwrap();
             s.solve_static(0.0, 1, &newton()).unwrap();
             let d = s.position(tip).y;
@@ -91,7 +91,7 @@ fn paper_substitution_is_exact_for_slender_beam_and_uncorrected_element_is_too_s
     let exact = p * L.powi(3) / (3.0 * EI) + p * L / sec.shear_rigidity;
     let tip = |corr| {
         let (mut s, tip) = cantilever(n, Kind::Planar, &sec, corr);
-        s.set_load(tip, NodalLoad::force(Vector3::new(0.0, p, 0.0)))
+        s.set_load(tip, NodalLoad::from_force(Vector3::new(0.0, p, 0.0)))
             .unwrap();
         s.solve_static(0.0, 1, &newton()).unwrap();
         s.position(tip).y
@@ -182,7 +182,7 @@ fn rigid_rotation_produces_no_strain_or_force() {
         ShearCorrection::ResidualBendingFlexibility,
     );
     // Bend it first (so the test covers a deformed state), then rotate everything rigidly.
-    s.set_load(tip, NodalLoad::force(Vector3::new(0.0, 2e-13, 1e-13)))
+    s.set_load(tip, NodalLoad::from_force(Vector3::new(0.0, 2e-13, 1e-13)))
         .unwrap();
     s.solve_static(0.0, 5, &newton()).unwrap();
     let e0 = s.strain_energy();
@@ -327,7 +327,7 @@ fn planar_and_spatial_elements_agree_in_plane() {
         let (mut s, tip) = cantilever(20, kind, &sec, ShearCorrection::ResidualBendingFlexibility);
         s.set_load(
             tip,
-            NodalLoad::force(Vector3::new(0.0, 3.0 * EI / (L * L), 0.0)),
+            NodalLoad::from_force(Vector3::new(0.0, 3.0 * EI / (L * L), 0.0)),
         )
         .unwrap();
         s.solve_static(0.0, 5, &newton()).unwrap();

@@ -181,7 +181,7 @@ fn dynamic_cantilever() -> (Structure, usize) {
         s.add_beam(i, i + 1, &sec, ShearCorrection::ResidualBendingFlexibility)
             .unwrap();
     }
-    let mut tip = NodalLoad::force(Vector3::new(0.0, 2e-13, 1e-13));
+    let mut tip = NodalLoad::from_force(Vector3::new(0.0, 2e-13, 1e-13));
     tip.resistance = Matrix3::identity() * 0.5e-10 / n as f64;
     s.set_load(n, tip).unwrap();
     (s, n)

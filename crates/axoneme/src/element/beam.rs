@@ -17,10 +17,11 @@
 //! `δΓ = R_mᵀ (δx_j - δx_i + (x_j - x_i)~ δφ_m)/L₀`, `δK = J_L⁻¹(ψ) R_iᵀ (δφ_j - δφ_i)/L₀`,
 //! `δφ_m = δφ_i + ½ R_i J_L(ψ/2) J_L⁻¹(ψ) R_iᵀ (δφ_j - δφ_i)` is exact, hence the internal
 //! force `L₀ Bᵀ σ` is exactly the gradient of the strain energy and invariant under rigid motion.
-//! The tangent (eqs. 8-9) is `K_m + K_G` with the material part `K_m = L₀ Bᵀ C B` in closed form
-//! and the geometric part `K_G = ∂(L₀ Bᵀ σ)/∂U |_{σ fixed}` obtained by central differencing of
-//! the exact internal force with the stresses re-evaluated (`K_G = J_fd - K_m`), which keeps the
-//! Newton iteration quadratic down to about 1e-9 relative residual.
+//! The tangent (eqs. 8-9) is `K_m + K_G`: the material part `K_m = L₀ Bᵀ C B` in closed form;
+//! the geometric part (the stress-fixed derivative of `L₀ Bᵀ σ`) as `K_G = J - K_m`, with `J`
+//! the central-difference Jacobian of the exact internal force in element-local coordinates
+//! (relative accuracy about 1e-9, so Newton stays quadratic to that level). On in-plane states
+//! both parts agree with Appendix A's `K_M` and `K_G` (tested).
 
 use super::planar_beam::BeamRigidities;
 use super::{LocalMatrix, LocalVector};

@@ -11,8 +11,10 @@
 //!
 //! and the stress resultants `V_T = EA e`, `V_N = GA θ`, `M_B = EI κ`. The internal force is
 //! `L₀ Bᵀ σ`; the tangent is `K_M + K_G` with `K_M = K_M^a + K_M^b + K_M^s` and
-//! `K_G = K_GN + K_GV` exactly as printed in Appendix A. Reference strains are subtracted so a
-//! curved reference configuration is stress free.
+//! `K_G = K_GN + K_GV` as printed in Appendix A (the second row of `K_GV` is garbled in the
+//! text copy of the paper; it is completed by the stated symmetry, and the whole tangent is
+//! checked against finite differences of the internal force). Reference strains are
+//! subtracted so a curved reference configuration is stress free.
 
 use super::{LocalMatrix, LocalVector};
 use nalgebra::{Rotation3, SMatrix, SVector, Vector3};
