@@ -62,5 +62,10 @@ fn beat_cycle(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, beat_cycle);
+criterion_group! {
+    name = benches;
+    // No plots: the plotters backend needs system fonts, which a bare machine lacks.
+    config = Criterion::default().without_plots();
+    targets = beat_cycle
+}
 criterion_main!(benches);
