@@ -110,7 +110,9 @@ fn main() {
         sim.step(dt).unwrap();
         times.push(t.elapsed().as_secs_f64());
     }
+    let fastest = times.iter().cloned().fold(f64::INFINITY, f64::min);
     println!("step_s {:.4}", median(times));
+    println!("step_min_s {fastest:.4}");
     println!(
         "state_bytes_per_cell {:.1}",
         sim.memory_bytes() as f64 / cells as f64

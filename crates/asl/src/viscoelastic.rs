@@ -76,15 +76,16 @@ impl Limiter {
     /// division-free form (zero when the waves differ in sign).
     #[inline(always)]
     pub fn limited_wave(self, w: f64, upwind: f64) -> f64 {
-        // Written as selects so that the wave loops vectorise.
+        // Written as selects (plain `minpd`/`maxpd`, no NaN handling) so that the wave loops
+        // vectorise; a NaN is caught by the check after the step.
         let same_sign = w * upwind > 0.0;
         let (a, b) = (w.abs(), upwind.abs());
         let magnitude = match self {
             Limiter::Upwind => 0.0,
-            Limiter::Minmod => a.min(b),
-            Limiter::Superbee => (2.0 * a).min(b).max(a.min(2.0 * b)),
-            Limiter::VanLeer => 2.0 * a * b / (a + b).max(f64::MIN_POSITIVE),
-            Limiter::MonotonizedCentral => (0.5 * (a + b)).min(2.0 * a).min(2.0 * b),
+            Limiter::Minmod => fmin(a, b),
+            Limiter::Superbee => fmax(fmin(2.0 * a, b), fmin(a, 2.0 * b)),
+            Limiter::VanLeer => 2.0 * a * b / fmax(a + b, f64::MIN_POSITIVE),
+            Limiter::MonotonizedCentral => fmin(fmin(0.5 * (a + b), 2.0 * a), 2.0 * b),
         };
         if same_sign {
             magnitude.copysign(w)
@@ -104,6 +105,17 @@ impl Limiter {
             Limiter::MonotonizedCentral => 0.0f64.max(((1.0 + t) / 2.0).min(2.0).min(2.0 * t)),
         }
     }
+}
+
+/// Minimum without NaN propagation rules (compiles to one `minpd`).
+#[inline(always)]
+fn fmin(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
+}
+/// Maximum without NaN propagation rules (compiles to one `maxpd`).
+#[inline(always)]
+fn fmax(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
 }
 
 /// Closure of the stress at the PCL/mucus interface (Section 4.2): the extra stress carries the
@@ -174,7 +186,7 @@ fn wave_line(
         let (qmm, qm, q0, qp, qpp) = (q0s[e], q1s[e], q2s[e], q3s[e], q4s[e]);
         let (wl, wr) = (q0 - qm, qp - q0);
         let (sl, sr) = (s_l[e], s_r[e]);
-        let fluct = sl.max(0.0) * wl + sr.min(0.0) * wr;
+        let fluct = fmax(sl, 0.0) * wl + fmin(sr, 0.0) * wr;
         let fl = corr(sl, wl, if sl >= 0.0 { qm - qmm } else { wr }, nu_l);
         let fr = corr(sr, wr, if sr >= 0.0 { wl } else { qpp - qp }, nu_r);
         out[e] = q0 - nu_cell * (fluct + fr - fl);
