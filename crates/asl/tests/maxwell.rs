@@ -173,3 +173,58 @@ fn wave_propagation_advects_a_smooth_stress_at_high_resolution() {
         }
     }
 }
+
+#[test]
+fn wave_propagation_along_the_depth_follows_the_characteristics() {
+    // Variable speed u_x = U sin(pi x / H) (zero on both x-boundaries): characteristics
+    // tan(pi x / 2H) = tan(pi x0 / 2H) exp(pi U t / H). tau_yz is carried along them and relaxes
+    // (with L = diag(du/dx, 0, 0) the upper-convected terms of tau_yz vanish); its amplitude stays
+    // small against the modulus G so that the conformation remains positive definite.
+    let m = MaxwellParameters::default();
+    let h = 30e-6;
+    let u = 1e-4;
+    let t_end = 0.2;
+    let amplitude = 0.1 * m.modulus();
+    let profile = |x: f64| amplitude * (-((x - 0.3 * h) / (0.12 * h)).powi(2)).exp();
+    let mut errors = Vec::new();
+    for n in [32usize, 64, 128] {
+        let g = CartesianGrid::new(&GridParameters {
+            pcl_cells: 0,
+            mucus_cells: n,
+            mucus_thickness: h,
+            ny: 2,
+            nz: 2,
+            length_y: 2e-6,
+            length_z: 2e-6,
+            ..GridParameters::default()
+        })
+        .unwrap();
+        let mut v = VectorField::zeros(&g);
+        v.x.fill_with(|i, _, _| u * (PI * g.x_face(i) / h).sin());
+        let mut s = ViscoelasticStress::new(&g, m, Limiter::MonotonizedCentral, None).unwrap();
+        s.stress_mut().components[4].fill_with(|i, _, _| profile(g.x_centre(i)));
+        let steps = 4 * n;
+        let dt = t_end / steps as f64;
+        let courant = u * dt / g.dx(0);
+        assert!(courant < 0.5);
+        for step in 0..steps {
+            s.advance(&g, &v, dt, (step + 1) as f64 * dt).unwrap();
+        }
+        let decay = (-t_end / m.relaxation_time).exp();
+        let growth = (PI * u * t_end / h).exp();
+        let err: f64 = (0..n)
+            .map(|i| {
+                let x = g.x_centre(i);
+                let x0 = 2.0 * h / PI * ((PI * x / (2.0 * h)).tan() / growth).atan();
+                (s.at(i, 1, 1)[4] - profile(x0) * decay).abs() * g.dx(i) / (h * amplitude)
+            })
+            .sum();
+        errors.push(err);
+    }
+    let p = orders(&errors);
+    println!("L1 errors {errors:?}, orders {p:?}");
+    assert!(errors[2] < 2e-3, "L1 error {:e}", errors[2]);
+    for q in p {
+        assert!(q > 1.6, "observed order {q}");
+    }
+}
