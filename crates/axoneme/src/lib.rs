@@ -37,17 +37,28 @@
 //! ```
 #![forbid(unsafe_code)]
 
-pub mod axoneme;
-pub mod config;
-pub mod element;
+// Dependency order (one module per group, so rustfmt keeps the order):
 pub mod error;
-pub mod phase;
-pub mod rotation;
-pub mod section;
-pub mod solver;
-pub mod spline;
-pub mod structure;
+
 pub mod units;
+
+pub mod rotation;
+
+pub mod element;
+
+pub mod section;
+
+pub mod structure;
+
+pub mod solver;
+
+pub mod spline;
+
+pub mod config;
+
+pub mod phase;
+
+pub mod axoneme;
 
 pub use axoneme::{Axoneme, CentrelineLoad};
 pub use config::{AxonemeConfig, DyneinForcing, DyneinWave};
