@@ -28,6 +28,7 @@ any input changed.
 import math
 import os
 import tomllib
+from xml.etree.ElementTree import SubElement
 
 from pythonfmu import Boolean, Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
 
@@ -182,6 +183,18 @@ class RftPython(Fmi2Slave):
                 flux += -r[j][0] * self.F[i][j][1]
         self.flux_y = flux / (math.pi * self.mu)
         self.stale = False
+
+    def to_xml(self, model_options=dict()):
+        """pythonfmu 0.7.0's model description, plus the ModelStructure/InitialUnknowns that
+        FMI 2.0 requires for calculated outputs (pythonfmu omits the element; `fmpy validate`
+        rejects the FMU without it)."""
+        root = super().to_xml(model_options)
+        structure = root.find("ModelStructure")
+        unknowns = SubElement(structure, "InitialUnknowns")
+        for index, v in enumerate(self.vars.values()):
+            if v.causality == Fmi2Causality.output:
+                SubElement(unknowns, "Unknown", attrib=dict(index=str(index + 1)))
+        return root
 
     def do_step(self, current_time, step_size):
         # RFT has no state: the outputs depend only on the inputs of the current instant.
