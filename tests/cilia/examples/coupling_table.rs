@@ -24,7 +24,9 @@
 //!   over the third cycle from the reference (gauss-seidel, implicit interface, 25,600 steps
 //!   per cycle), relative to L, at 50 points per cycle.
 
-use metachron_cilia_tests::{Algorithm, CiliaScenario, Packaged, Run, fmu, positions};
+use metachron_cilia_tests::{
+    Algorithm, CiliaScenario, Packaged, Run, bending_energy, fmu, positions,
+};
 
 #[derive(Debug, Clone, Copy)]
 struct Scheme {
@@ -51,23 +53,6 @@ const PROBE_STEPS: u64 = 2000;
 const CYCLES: u64 = 3;
 const POINTS_PER_CYCLE: u64 = 50;
 const REFERENCE: u64 = 25_600;
-
-/// Discrete bending energy of a centreline from its node positions (x, y pairs, base first):
-/// sum over the nodes b of EI / (2 l_b) (theta_b - theta_{b-1})^2, clamp theta_{-1} = 0.
-fn bending_energy(p: &Packaged, xy: &[f64]) -> f64 {
-    let n = p.filament.segments;
-    let h = p.filament.length / n as f64;
-    let mut previous = 0.0;
-    let mut energy = 0.0;
-    for k in 0..n {
-        let (dx, dy) = (xy[2 * k + 2] - xy[2 * k], xy[2 * k + 3] - xy[2 * k + 1]);
-        let theta = dy.atan2(dx);
-        let l = if k == 0 { h / 2.0 } else { h };
-        energy += p.filament.bending_rigidity / (2.0 * l) * (theta - previous).powi(2);
-        previous = theta;
-    }
-    energy
-}
 
 /// Whether `scheme` is stable at the step `dt`, and why not.
 fn stable(p: &Packaged, scheme: Scheme, dt: f64) -> Result<(), String> {

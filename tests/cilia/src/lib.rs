@@ -326,6 +326,23 @@ pub fn positions(cilium: usize, nodes: usize) -> Vec<String> {
         .collect()
 }
 
+/// Discrete bending energy of a centreline from its node positions (x, y pairs, base first):
+/// sum over the nodes b of EI / (2 l_b) (theta_b - theta_{b-1})^2, clamp theta_{-1} = 0.
+pub fn bending_energy(p: &Packaged, xy: &[f64]) -> f64 {
+    let n = p.filament.segments;
+    let h = p.filament.length / n as f64;
+    let mut previous = 0.0;
+    let mut energy = 0.0;
+    for k in 0..n {
+        let (dx, dy) = (xy[2 * k + 2] - xy[2 * k], xy[2 * k + 3] - xy[2 * k + 1]);
+        let theta = dy.atan2(dx);
+        let l = if k == 0 { h / 2.0 } else { h };
+        energy += p.filament.bending_rigidity / (2.0 * l) * (theta - previous).powi(2);
+        previous = theta;
+    }
+    energy
+}
+
 /// What a run recorded.
 #[derive(Debug)]
 pub struct Run {
