@@ -78,7 +78,7 @@ fn cantilever_tip_load_matches_timoshenko_formula() {
                 "cantilever {:?} n={n}: δ = {d:e}, exact {exact:e}, rel err {err:e}",
                 kind as u8
             );
-            assert!(err < 2e-4, "n={n}: relative error {err}");
+            assert!(err < 1e-6, "n={n}: relative error {err}");
         }
     }
 }
