@@ -18,8 +18,8 @@ sha256sum target/fmu/*.fmu > target/fmu.sha256
 cargo xtask fmu
 sha256sum --check --quiet target/fmu.sha256
 
-step "python venv with pinned fmpy"
-if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy" 2>/dev/null; then
+step "python venv with pinned fmpy and pythonfmu"
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, pythonfmu" 2>/dev/null; then
   python3 -m venv .venv
   .venv/bin/pip install --quiet --disable-pip-version-check -r tests/fmpy/requirements.txt
 fi
@@ -28,6 +28,10 @@ export METACHRON_PYTHON="$PWD/.venv/bin/python"
 step "fmpy: validate, simulate alone, state round trip of every FMU"
 for fmu in target/fmu/*.fmu; do .venv/bin/fmpy validate "$fmu"; done
 .venv/bin/python tests/fmpy/check_fmus.py target/fmu
+
+step "pythonfmu: package and validate the Python RFT fluid (the swap test of tests/cilia)"
+.venv/bin/pythonfmu build -f examples/pythonfmu/rft_fluid.py fmu/rft/resources/single/config.toml -d target/fmu-python
+.venv/bin/fmpy validate target/fmu-python/RftPython.fmu
 
 step "cargo test (release: the tests run physics)"
 cargo test --workspace --release
