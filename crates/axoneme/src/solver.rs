@@ -109,7 +109,8 @@ impl Structure {
     /// frozen at time `time` (s), reached in `load_steps` equal load increments, each solved by
     /// Newton's method on the tangent `K_m + K_G`. An increment whose Newton iteration fails is
     /// bisected (up to 12 times) before [`AxonemeError::NewtonDiverged`] is returned; the
-    /// error's `time` field then holds the load factor λ that could not be reached.
+    /// error's `time` field then holds the load factor λ that could not be reached. Node
+    /// velocities are set to zero (a static state is at rest).
     pub fn solve_static(
         &mut self,
         time: f64,
@@ -125,8 +126,9 @@ impl Structure {
             });
         }
         self.ensure_dofs();
-        let saved_vel = self.gather_velocity();
-        self.scatter_velocity(&vec![0.0; saved_vel.len()]);
+        // a static state is at rest
+        let n = self.dof_count();
+        self.scatter_velocity(&vec![0.0; n]);
         let drive_full: Vec<f64> = self.drive.iter().map(|d| d.amplitude).collect();
         let mut report = SolveReport {
             iterations: 0,
@@ -485,7 +487,8 @@ impl Bdf2 {
 pub struct Rk23Parameters {
     /// Relative error bound ε (paper: 1e-3).
     pub relative_tolerance: f64,
-    /// Position scale below which errors are measured absolutely (m).
+    /// Position scale below which errors are measured absolutely (m); rotations are measured
+    /// against 1 rad.
     pub position_scale: f64,
     /// Velocity scale below which errors are measured absolutely (m/s).
     pub velocity_scale: f64,
