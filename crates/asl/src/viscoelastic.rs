@@ -145,22 +145,57 @@ fn wave_kernel(
     limiter: Limiter,
     out: &mut [f64],
 ) {
-    let nu = [nu_cell, nu_l, nu_r];
-    // One monomorphised loop per limiter.
-    match limiter {
-        Limiter::Upwind => wave_line(q, s_l, s_r, nu, out, |_, _| 0.0),
-        Limiter::Minmod => wave_line(q, s_l, s_r, nu, out, |w, u| {
-            Limiter::Minmod.limited_wave(w, u)
-        }),
-        Limiter::Superbee => wave_line(q, s_l, s_r, nu, out, |w, u| {
-            Limiter::Superbee.limited_wave(w, u)
-        }),
-        Limiter::VanLeer => wave_line(q, s_l, s_r, nu, out, |w, u| {
-            Limiter::VanLeer.limited_wave(w, u)
-        }),
-        Limiter::MonotonizedCentral => wave_line(q, s_l, s_r, nu, out, |w, u| {
-            Limiter::MonotonizedCentral.limited_wave(w, u)
-        }),
+    pulp::Arch::new().dispatch(WaveOp {
+        q,
+        s_l,
+        s_r,
+        nu: [nu_cell, nu_l, nu_r],
+        limiter,
+        out,
+    });
+}
+
+/// The arguments of [`wave_kernel`] as a pulp operation: `with_simd` is inlined into a function
+/// compiled for the best instruction set found at run time (AVX2/FMA, AVX-512), so the wave loop
+/// vectorises beyond the x86-64 baseline.
+struct WaveOp<'a> {
+    q: [&'a [f64]; 5],
+    s_l: &'a [f64],
+    s_r: &'a [f64],
+    nu: [f64; 3],
+    limiter: Limiter,
+    out: &'a mut [f64],
+}
+
+impl pulp::WithSimd for WaveOp<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let Self {
+            q,
+            s_l,
+            s_r,
+            nu,
+            limiter,
+            out,
+        } = self;
+        // One monomorphised loop per limiter.
+        match limiter {
+            Limiter::Upwind => wave_line(q, s_l, s_r, nu, out, |_, _| 0.0),
+            Limiter::Minmod => wave_line(q, s_l, s_r, nu, out, |w, u| {
+                Limiter::Minmod.limited_wave(w, u)
+            }),
+            Limiter::Superbee => wave_line(q, s_l, s_r, nu, out, |w, u| {
+                Limiter::Superbee.limited_wave(w, u)
+            }),
+            Limiter::VanLeer => wave_line(q, s_l, s_r, nu, out, |w, u| {
+                Limiter::VanLeer.limited_wave(w, u)
+            }),
+            Limiter::MonotonizedCentral => wave_line(q, s_l, s_r, nu, out, |w, u| {
+                Limiter::MonotonizedCentral.limited_wave(w, u)
+            }),
+        }
     }
 }
 
@@ -254,7 +289,7 @@ impl<'a> GradientStencil<'a> {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn at(&self, j: usize, k: usize) -> [[f64; 3]; 3] {
         let (ny, nz) = (self.ny, self.nz);
         let jm = if j == 0 { ny - 1 } else { j - 1 };
@@ -292,17 +327,56 @@ impl<'a> GradientStencil<'a> {
     }
 }
 
+/// The source step of one x-plane of mucus cells as a pulp operation (compiled for the
+/// instruction set found at run time, like [`WaveOp`]).
+struct SourcePlane<'a, 'b> {
+    stencil: GradientStencil<'a>,
+    tau: [&'b mut [f64]; 6],
+    mu_p: f64,
+    decay: f64,
+    h: f64,
+}
+
+impl pulp::WithSimd for SourcePlane<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let Self {
+            stencil,
+            tau: [a, b, c, d, e, f],
+            mu_p,
+            decay,
+            h,
+        } = self;
+        let (ny, nz) = (stencil.ny, stencil.nz);
+        for j in 0..ny {
+            for k in 0..nz {
+                let n = j * nz + k;
+                let l = stencil.at(j, k);
+                let t = source_step([a[n], b[n], c[n], d[n], e[n], f[n]], &l, mu_p, decay, h);
+                a[n] = t[0];
+                b[n] = t[1];
+                c[n] = t[2];
+                d[n] = t[3];
+                e[n] = t[4];
+                f[n] = t[5];
+            }
+        }
+    }
+}
+
 /// Symmetric 3x3 from the six stored components.
-#[inline]
+#[inline(always)]
 fn unpack(t: [f64; 6]) -> [[f64; 3]; 3] {
     [[t[0], t[1], t[2]], [t[1], t[3], t[4]], [t[2], t[4], t[5]]]
 }
-#[inline]
+#[inline(always)]
 fn pack(m: [[f64; 3]; 3]) -> [f64; 6] {
     [m[0][0], m[0][1], m[0][2], m[1][1], m[1][2], m[2][2]]
 }
 /// $L\tau + \tau L^T$ (upper-convected terms).
-#[inline]
+#[inline(always)]
 fn upper_convected(l: &[[f64; 3]; 3], t: [f64; 6]) -> [f64; 6] {
     let t = unpack(t);
     let mut lt = [[0.0; 3]; 3];
@@ -321,7 +395,7 @@ fn upper_convected(l: &[[f64; 3]; 3], t: [f64; 6]) -> [f64; 6] {
 }
 
 /// One source step of length `h` for one cell (see the module documentation).
-#[inline]
+#[inline(always)]
 fn source_step(tau: [f64; 6], l: &[[f64; 3]; 3], mu_p: f64, e: f64, h: f64) -> [f64; 6] {
     let d = pack(std::array::from_fn(|a| {
         std::array::from_fn(|b| 0.5 * (l[a][b] + l[b][a]))
@@ -458,21 +532,13 @@ impl ViscoelasticStress {
             .zip(c5.data_mut().par_chunks_mut(pl))
             .enumerate()
             .for_each(|(il, (((((a, b), c), d), e), f))| {
-                let stencil = GradientStencil::new(grid, v, il + off, off);
-                for j in 0..ny {
-                    for k in 0..nz {
-                        let n = j * nz + k;
-                        let l = stencil.at(j, k);
-                        let t =
-                            source_step([a[n], b[n], c[n], d[n], e[n], f[n]], &l, mu_p, decay, h);
-                        a[n] = t[0];
-                        b[n] = t[1];
-                        c[n] = t[2];
-                        d[n] = t[3];
-                        e[n] = t[4];
-                        f[n] = t[5];
-                    }
-                }
+                pulp::Arch::new().dispatch(SourcePlane {
+                    stencil: GradientStencil::new(grid, v, il + off, off),
+                    tau: [a, b, c, d, e, f],
+                    mu_p,
+                    decay,
+                    h,
+                });
             });
     }
 
