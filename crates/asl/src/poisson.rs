@@ -88,27 +88,62 @@ impl XLineOperator {
             .enumerate()
             .for_each(|(i, o)| {
                 let c = u.plane(i);
-                let (l, d, r, s) = (self.lower[i], self.diag[i], self.upper[i], self.shift[i]);
+                let l = if i > 0 { self.lower[i] } else { 0.0 };
+                let r = if i + 1 < np { self.upper[i] } else { 0.0 };
+                let below = if i > 0 { u.plane(i - 1) } else { c };
+                let above = if i + 1 < np { u.plane(i + 1) } else { c };
                 for j in 0..ny {
                     let jm = if j == 0 { ny - 1 } else { j - 1 };
                     let jp = if j + 1 == ny { 0 } else { j + 1 };
-                    for k in 0..nz {
-                        let km = if k == 0 { nz - 1 } else { k - 1 };
-                        let kp = if k + 1 == nz { 0 } else { k + 1 };
-                        let n = j * nz + k;
-                        let lap_yz = cy * (c[jm * nz + k] - 2.0 * c[n] + c[jp * nz + k])
-                            + cz * (c[j * nz + km] - 2.0 * c[n] + c[j * nz + kp]);
-                        let mut v = d * c[n] - s * lap_yz;
-                        if i > 0 {
-                            v += l * u.plane(i - 1)[n];
-                        }
-                        if i + 1 < np {
-                            v += r * u.plane(i + 1)[n];
-                        }
-                        o[n] = v;
-                    }
+                    pulp::Arch::new().dispatch(ApplyRow {
+                        out: &mut o[j * nz..(j + 1) * nz],
+                        rows: [
+                            &c[j * nz..(j + 1) * nz],
+                            &c[jm * nz..(jm + 1) * nz],
+                            &c[jp * nz..(jp + 1) * nz],
+                            &below[j * nz..(j + 1) * nz],
+                            &above[j * nz..(j + 1) * nz],
+                        ],
+                        coefficients: [l, self.diag[i], r, self.shift[i], cy, cz],
+                    });
                 }
             });
+    }
+}
+
+/// One row (fixed x-plane and y-index) of [`XLineOperator::apply`], as a pulp operation so that
+/// the loop along z is compiled for the instruction set found at run time.
+struct ApplyRow<'a> {
+    out: &'a mut [f64],
+    /// Rows `(j)`, `(j-1)`, `(j+1)` of the plane and row `j` of the planes below and above.
+    rows: [&'a [f64]; 5],
+    /// `lower, diag, upper, shift, 1/dy^2, 1/dz^2`.
+    coefficients: [f64; 6],
+}
+
+impl pulp::WithSimd for ApplyRow<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let [c, ym, yp, xm, xp] = self.rows;
+        let [l, d, r, s, cy, cz] = self.coefficients;
+        let nz = self.out.len();
+        let point = |k: usize, km: usize, kp: usize| {
+            let lap_yz = cy * (ym[k] - 2.0 * c[k] + yp[k]) + cz * (c[km] - 2.0 * c[k] + c[kp]);
+            d * c[k] - s * lap_yz + l * xm[k] + r * xp[k]
+        };
+        if nz < 3 {
+            for k in 0..nz {
+                self.out[k] = point(k, (k + nz - 1) % nz, (k + 1) % nz);
+            }
+            return;
+        }
+        self.out[0] = point(0, nz - 1, 1);
+        for k in 1..nz - 1 {
+            self.out[k] = point(k, k - 1, k + 1);
+        }
+        self.out[nz - 1] = point(nz - 1, nz - 2, 0);
     }
 }
 
