@@ -366,6 +366,110 @@ impl pulp::WithSimd for SourcePlane<'_, '_> {
     }
 }
 
+/// Runs `point(k, k - 1, k + 1)` over a periodic row of length `nz`, with the wrap-around only
+/// at the two ends so that the interior loop vectorises.
+#[inline(always)]
+fn periodic_row(nz: usize, mut point: impl FnMut(usize, usize, usize)) {
+    if nz < 3 {
+        for k in 0..nz {
+            point(k, (k + nz - 1) % nz, (k + 1) % nz);
+        }
+        return;
+    }
+    point(0, nz - 1, 1);
+    for k in 1..nz - 1 {
+        point(k, k - 1, k + 1);
+    }
+    point(nz - 1, nz - 2, 0);
+}
+
+/// One row of the x-component of [`ViscoelasticStress::add_divergence`] (pulp operation).
+struct DivergenceXRow<'a, 'o> {
+    out: &'o mut [f64],
+    /// `tau_xx` of the cells below / above the face.
+    xx: [&'a [f64]; 2],
+    /// `tau_xy` below at rows j-1, j+1, above at rows j-1, j+1.
+    xy: [&'a [f64]; 4],
+    /// `tau_xz` below / above, row j.
+    xz: [&'a [f64]; 2],
+    /// `factor / h_c`, `factor / (4 dy)`, `factor / (4 dz)`.
+    scale: [f64; 3],
+}
+
+impl pulp::WithSimd for DivergenceXRow<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let Self {
+            out,
+            xx: [a0, a1],
+            xy: [b0m, b0p, b1m, b1p],
+            xz: [c0, c1],
+            scale: [sx, sy, sz],
+        } = self;
+        periodic_row(out.len(), |k, km, kp| {
+            out[k] += (a1[k] - a0[k]) * sx
+                + (b0p[k] - b0m[k] + b1p[k] - b1m[k]) * sy
+                + (c0[kp] - c0[km] + c1[kp] - c1[km]) * sz;
+        });
+    }
+}
+
+/// One row of the y- and z-components of [`ViscoelasticStress::add_divergence`] (pulp operation).
+struct DivergenceYzRow<'a, 'o> {
+    out_y: &'o mut [f64],
+    out_z: &'o mut [f64],
+    /// `tau_xy` of the planes below, at and above, rows j and j-1.
+    xy: [[&'a [f64]; 2]; 3],
+    /// `tau_xz` of the planes below, at and above, row j.
+    xz: [&'a [f64]; 3],
+    /// `tau_yy` rows j, j-1.
+    yy: [&'a [f64]; 2],
+    /// `tau_yz` rows j, j-1, j+1.
+    yz: [&'a [f64]; 3],
+    /// `tau_zz` row j.
+    zz: &'a [f64],
+    /// Edge weights of the lower face (below, at) and upper face (at, above).
+    weights: [f64; 4],
+    /// `factor / dx`, `factor / dy`, `factor / dz`.
+    scale: [f64; 3],
+}
+
+impl pulp::WithSimd for DivergenceYzRow<'_, '_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+        let Self {
+            out_y,
+            out_z,
+            xy: [[y0, y0m], [y1, y1m], [y2, y2m]],
+            xz: [z0, z1, z2],
+            yy: [t3, t3m],
+            yz: [t4, t4m, t4p],
+            zz: t5,
+            weights: [lo0, lo1, up0, up1],
+            scale: [sx, sy, sz],
+        } = self;
+        let nz = out_y.len();
+        periodic_row(nz, |k, km, kp| {
+            let exy = up0 * (y1[k] + y1m[k]) + up1 * (y2[k] + y2m[k])
+                - lo0 * (y0[k] + y0m[k])
+                - lo1 * (y1[k] + y1m[k]);
+            let exz = up0 * (z1[k] + z1[km]) + up1 * (z2[k] + z2[km])
+                - lo0 * (z0[k] + z0[km])
+                - lo1 * (z1[k] + z1[km]);
+            out_y[k] += exy * sx
+                + (t3[k] - t3m[k]) * sy
+                + 0.25 * (t4[kp] + t4m[kp] - t4[km] - t4m[km]) * sz;
+            out_z[k] += exz * sx
+                + 0.25 * (t4p[k] + t4p[km] - t4m[k] - t4m[km]) * sy
+                + (t5[k] - t5[km]) * sz;
+        });
+    }
+}
+
 /// Symmetric 3x3 from the six stored components.
 #[inline(always)]
 fn unpack(t: [f64; 6]) -> [[f64; 3]; 3] {
@@ -757,8 +861,8 @@ impl ViscoelasticStress {
     /// They are left out on the interface face, and on the top face when `top_included` is false
     /// (traction-driven top): there the total traction is carried by the implicit viscous flux
     /// (see [`crate::stokes`]).
-    pub fn add_divergence(
-        &self,
+    pub fn add_divergence<'a>(
+        &'a self,
         grid: &CartesianGrid,
         factor: f64,
         top_included: bool,
@@ -769,7 +873,7 @@ impl ViscoelasticStress {
         let (idy, idz) = (1.0 / grid.dy(), 1.0 / grid.dz());
         let zeros = &self.zeros;
         let comps = &self.stress.components;
-        let plane = |c: usize, i: usize| -> &[f64] {
+        let plane = |c: usize, i: usize| -> &'a [f64] {
             if i < off || i >= nx {
                 zeros
             } else {
@@ -806,18 +910,16 @@ impl ViscoelasticStress {
                 let (a0, a1) = (plane(0, f - 1), plane(0, f));
                 let (b0, b1) = (plane(1, f - 1), plane(1, f));
                 let (c0, c1) = (plane(2, f - 1), plane(2, f));
+                let r = |p: &'a [f64], j: usize| -> &'a [f64] { &p[j * nz..(j + 1) * nz] };
                 for j in 0..ny {
                     let (jm, jp) = wrap(j, ny);
-                    for k in 0..nz {
-                        let (km, kp) = wrap(k, nz);
-                        let n = j * nz + k;
-                        let (ym, yp) = (jm * nz + k, jp * nz + k);
-                        let (zm, zp) = (j * nz + km, j * nz + kp);
-                        let div = (a1[n] - a0[n]) * ih
-                            + 0.25 * (b0[yp] - b0[ym] + b1[yp] - b1[ym]) * idy
-                            + 0.25 * (c0[zp] - c0[zm] + c1[zp] - c1[zm]) * idz;
-                        o[n] += factor * div;
-                    }
+                    pulp::Arch::new().dispatch(DivergenceXRow {
+                        out: &mut o[j * nz..(j + 1) * nz],
+                        xx: [r(a0, j), r(a1, j)],
+                        xy: [r(b0, jm), r(b0, jp), r(b1, jm), r(b1, jp)],
+                        xz: [r(c0, j), r(c1, j)],
+                        scale: [factor * ih, 0.25 * factor * idy, 0.25 * factor * idz],
+                    });
                 }
             });
         out.y
@@ -835,31 +937,24 @@ impl ViscoelasticStress {
                 let xy = [plane(1, below), plane(1, i), plane(1, i + 1)];
                 let xz = [plane(2, below), plane(2, i), plane(2, i + 1)];
                 let (t3, t4, t5) = (plane(3, i), plane(4, i), plane(5, i));
+                let r = |p: &'a [f64], j: usize| -> &'a [f64] { &p[j * nz..(j + 1) * nz] };
                 for j in 0..ny {
                     let (jm, jp) = wrap(j, ny);
-                    for k in 0..nz {
-                        let (km, kp) = wrap(k, nz);
-                        let n = j * nz + k;
-                        let (ym, zm) = (jm * nz + k, j * nz + km);
-                        let pair_y = |p: &[f64]| p[n] + p[ym];
-                        let pair_z = |p: &[f64]| p[n] + p[zm];
-                        let exy = (up.0 * pair_y(xy[1]) + up.1 * pair_y(xy[2]))
-                            - (lo.0 * pair_y(xy[0]) + lo.1 * pair_y(xy[1]));
-                        let exz = (up.0 * pair_z(xz[1]) + up.1 * pair_z(xz[2]))
-                            - (lo.0 * pair_z(xz[0]) + lo.1 * pair_z(xz[1]));
-                        let dyv = exy * idx
-                            + (t3[n] - t3[ym]) * idy
-                            + 0.25
-                                * (t4[j * nz + kp] + t4[jm * nz + kp] - t4[zm] - t4[jm * nz + km])
-                                * idz;
-                        let dzv = exz * idx
-                            + 0.25
-                                * (t4[jp * nz + k] + t4[jp * nz + km] - t4[ym] - t4[jm * nz + km])
-                                * idy
-                            + (t5[n] - t5[zm]) * idz;
-                        oy[n] += factor * dyv;
-                        oz[n] += factor * dzv;
-                    }
+                    pulp::Arch::new().dispatch(DivergenceYzRow {
+                        out_y: &mut oy[j * nz..(j + 1) * nz],
+                        out_z: &mut oz[j * nz..(j + 1) * nz],
+                        xy: [
+                            [r(xy[0], j), r(xy[0], jm)],
+                            [r(xy[1], j), r(xy[1], jm)],
+                            [r(xy[2], j), r(xy[2], jm)],
+                        ],
+                        xz: [r(xz[0], j), r(xz[1], j), r(xz[2], j)],
+                        yy: [r(t3, j), r(t3, jm)],
+                        yz: [r(t4, j), r(t4, jm), r(t4, jp)],
+                        zz: r(t5, j),
+                        weights: [lo.0, lo.1, up.0, up.1],
+                        scale: [factor * idx, factor * idy, factor * idz],
+                    });
                 }
             });
     }

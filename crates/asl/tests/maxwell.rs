@@ -228,3 +228,66 @@ fn wave_propagation_along_the_depth_follows_the_characteristics() {
         assert!(q > 1.6, "observed order {q}");
     }
 }
+
+#[test]
+fn stress_divergence_converges_at_second_order() {
+    // Smooth stress on a mucus-only grid against its analytic divergence on the faces (centred
+    // differences over two cells: relative error (k h)^2 / 6).
+    let (ly, lz, a) = (20e-6, 10e-6, 3.0);
+    let (ky, kz) = (2.0 * PI / ly, 2.0 * PI / lz);
+    let mut errors = Vec::new();
+    for n in [16usize, 32, 64] {
+        let g = CartesianGrid::new(&GridParameters {
+            pcl_cells: 0,
+            mucus_cells: 4,
+            ny: n,
+            nz: n,
+            length_y: ly,
+            length_z: lz,
+            ..GridParameters::default()
+        })
+        .unwrap();
+        let mut s =
+            ViscoelasticStress::new(&g, MaxwellParameters::default(), Limiter::default(), None)
+                .unwrap();
+        let t = s.stress_mut();
+        let at = |i, j, k| g.position::<metachron_asl::Center>(i, j, k);
+        t.components[0].fill_with(|i, j, k| a * at(i, j, k)[0]);
+        t.components[1].fill_with(|i, j, k| (ky * at(i, j, k)[1]).sin());
+        t.components[2].fill_with(|i, j, k| (kz * at(i, j, k)[2]).sin());
+        t.components[3].fill_with(|i, j, k| (ky * at(i, j, k)[1]).cos());
+        t.components[4].fill_with(|i, j, k| {
+            let [_, y, z] = at(i, j, k);
+            (ky * y).sin() * (kz * z).sin()
+        });
+        t.components[5].fill_with(|i, j, k| (kz * at(i, j, k)[2]).cos());
+        let mut div = VectorField::zeros(&g);
+        s.add_divergence(&g, 1.0, true, &mut div);
+        let scale = ky + kz;
+        let mut err: f64 = 0.0;
+        for j in 0..n {
+            for k in 0..n {
+                for f in 1..g.nx() {
+                    let [_, y, z] = g.position::<metachron_asl::XFace>(f, j, k);
+                    let exact = a + ky * (ky * y).cos() + kz * (kz * z).cos();
+                    err = err.max((div.x.get(f, j, k) - exact).abs() / scale);
+                }
+                for i in 0..g.nx() {
+                    let [_, y, z] = g.position::<metachron_asl::YFace>(i, j, k);
+                    let exact = -ky * (ky * y).sin() + kz * (ky * y).sin() * (kz * z).cos();
+                    err = err.max((div.y.get(i, j, k) - exact).abs() / scale);
+                    let [_, y, z] = g.position::<metachron_asl::ZFace>(i, j, k);
+                    let exact = ky * (ky * y).cos() * (kz * z).sin() - kz * (kz * z).sin();
+                    err = err.max((div.z.get(i, j, k) - exact).abs() / scale);
+                }
+            }
+        }
+        errors.push(err);
+    }
+    let p = orders(&errors);
+    println!("relative max errors {errors:?}, orders {p:?}");
+    assert!(errors[2] < 2.5e-3, "error {:e}", errors[2]);
+    for q in p {
+        assert!((1.9..2.2).contains(&q), "observed order {q}");
+    }
+}
