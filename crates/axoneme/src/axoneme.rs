@@ -241,6 +241,9 @@ impl Axoneme {
                 });
             }
         }
+        // nodes were added station by station: a block-tridiagonal tangent
+        let per_station = MICROTUBULES + 2 * DOUBLETS;
+        s.set_node_stations((0..s.node_count()).map(|k| k / per_station).collect())?;
         Ok(Axoneme {
             config: *config,
             structure: s,

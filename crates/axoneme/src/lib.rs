@@ -48,6 +48,8 @@ pub mod element;
 
 pub mod section;
 
+mod block;
+
 pub mod structure;
 
 pub mod solver;

@@ -5,6 +5,7 @@
 //! or *point* nodes (membrane and central-sheath nodes: position, 3 DOFs). The public API is SI;
 //! internally everything is stored in the units of [`crate::units`].
 
+use crate::block::{BlockFactor, BlockLayout};
 use crate::element::beam::Beam;
 use crate::element::dynein::DyneinPair;
 use crate::element::planar_beam::PlanarBeam;
@@ -96,8 +97,20 @@ struct SparseSystem {
     symbolic: SymbolicSparseColMat<usize>,
     argsort: Argsort<usize>,
     lu: Option<SymbolicLu<usize>>,
+    /// Block-tridiagonal layout when the nodes are grouped in stations (see
+    /// [`Structure::set_node_stations`]); then used instead of the sparse LU.
+    blocks: Option<BlockLayout>,
+    /// Scratch storage of the dense blocks.
+    block_storage: Vec<f64>,
     /// Last numeric factorisation and the (mass, resistance) coefficients it was built with.
-    factor: Option<(Lu<usize, f64>, f64, f64)>,
+    factor: Option<(Factor, f64, f64)>,
+}
+
+/// A kept factorisation of the tangent.
+#[derive(Debug)]
+enum Factor {
+    Sparse(Box<Lu<usize, f64>>),
+    Blocks(BlockFactor),
 }
 
 impl std::fmt::Debug for SparseSystem {
@@ -148,6 +161,8 @@ pub struct Structure {
     pub(crate) drive: Vec<StationDrive>,
     pub(crate) drive_frequency: f64,
     loads: Vec<NodalLoad>,
+    /// Station of each node, if grouped (block-tridiagonal tangent).
+    stations: Option<Vec<usize>>,
     sparse: Option<SparseSystem>,
 }
 
@@ -181,6 +196,7 @@ impl Structure {
             drive: Vec::new(),
             drive_frequency: 0.0,
             loads: Vec::new(),
+            stations: None,
             sparse: None,
         }
     }
@@ -414,6 +430,24 @@ impl Structure {
         self.loads.fill(NodalLoad::zero());
     }
 
+    /// Group the nodes in stations (`stations[node]`, non-decreasing in node order) such that
+    /// every element couples only nodes of the same or neighbouring stations: the tangent is
+    /// then block tridiagonal and factorised by the dense block Thomas algorithm
+    /// (`crate::block`) instead of the general sparse LU. A grouping that the elements violate
+    /// falls back to the sparse LU, and so does a structure whose node count has changed since.
+    pub fn set_node_stations(&mut self, stations: Vec<usize>) -> Result<()> {
+        if stations.len() != self.kind.len() || stations.windows(2).any(|w| w[1] < w[0]) {
+            return Err(AxonemeError::InvalidParameter {
+                name: "stations",
+                value: stations.len() as f64,
+                reason: "one station per node, non-decreasing in node order",
+            });
+        }
+        self.stations = Some(stations);
+        self.sparse = None;
+        Ok(())
+    }
+
     fn invalidate(&mut self) {
         self.sparse = None;
         self.ndof = 0;
@@ -629,6 +663,25 @@ impl Structure {
                 }
             }
         }
+        let blocks = self
+            .stations
+            .as_ref()
+            .filter(|s| s.len() == self.kind.len())
+            .and_then(|stations| {
+                let mut offsets = vec![0];
+                let mut last = None;
+                for (node, d) in self.dof.iter().enumerate() {
+                    for g in d.iter().flatten() {
+                        if last.is_some_and(|b| b != stations[node]) {
+                            offsets.push(*g);
+                        }
+                        last = Some(stations[node]);
+                    }
+                }
+                offsets.push(self.ndof);
+                let entries: Vec<(usize, usize)> = idx.iter().map(|p| (p.row, p.col)).collect();
+                BlockLayout::new(offsets, &entries)
+            });
         let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(
             self.ndof, self.ndof, &idx,
         )
@@ -640,6 +693,8 @@ impl Structure {
             symbolic,
             argsort,
             lu: None,
+            blocks,
+            block_storage: Vec::new(),
             factor: None,
         });
         Ok(())
@@ -747,6 +802,12 @@ impl Structure {
         })?;
         let singular = |e: String| AxonemeError::SingularTangent { time, reason: e };
         sys.factor = None;
+        if let Some(layout) = &sys.blocks {
+            let f = layout.factorise(values, &mut sys.block_storage);
+
+            sys.factor = Some((Factor::Blocks(f), coeffs.0, coeffs.1));
+            return Ok(());
+        }
         let mat = SparseColMat::new_from_argsort(sys.symbolic.clone(), &sys.argsort, values)
             .map_err(|e| singular(format!("{e:?}")))?;
         if sys.lu.is_none() {
@@ -759,7 +820,7 @@ impl Structure {
             .ok_or_else(|| singular("no symbolic LU".into()))?;
         let lu =
             Lu::try_new_with_symbolic(sym, mat.as_ref()).map_err(|e| singular(format!("{e:?}")))?;
-        sys.factor = Some((lu, coeffs.0, coeffs.1));
+        sys.factor = Some((Factor::Sparse(Box::new(lu)), coeffs.0, coeffs.1));
         Ok(())
     }
 
@@ -774,15 +835,26 @@ impl Structure {
     /// Solve with the kept factorisation.
     pub(crate) fn solve_with_factor(&self, rhs: &mut [f64], time: f64) -> Result<()> {
         let singular = |e: String| AxonemeError::SingularTangent { time, reason: e };
-        let (lu, _, _) = self
+        let sys = self
             .sparse
             .as_ref()
-            .and_then(|s| s.factor.as_ref())
             .ok_or_else(|| singular("no factorisation".into()))?;
-        let n = rhs.len();
-        let mut b = faer::MatMut::from_column_major_slice_mut(rhs, n, 1);
-        use faer::linalg::solvers::SolveCore;
-        lu.solve_in_place_with_conj(faer::Conj::No, b.as_mut());
+        let (factor, _, _) = sys
+            .factor
+            .as_ref()
+            .ok_or_else(|| singular("no factorisation".into()))?;
+        match (factor, &sys.blocks) {
+            (Factor::Blocks(f), Some(layout)) => layout.solve(f, rhs),
+            (Factor::Sparse(lu), _) => {
+                let n = rhs.len();
+                let mut b = faer::MatMut::from_column_major_slice_mut(rhs, n, 1);
+                use faer::linalg::solvers::SolveCore;
+                lu.solve_in_place_with_conj(faer::Conj::No, b.as_mut());
+            }
+            (Factor::Blocks(_), None) => {
+                return Err(singular("block factor without layout".into()));
+            }
+        }
         if rhs.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {

@@ -1,0 +1,235 @@
+//! Dense block-tridiagonal LU of the tangent for structures whose nodes are grouped in
+//! stations (the axoneme: all nodes of one cross-section, about 120 DOFs), where every
+//! element couples only a station and its neighbours.
+//!
+//! With the DOFs ordered by station the Jacobian is block tridiagonal,
+//! `J = tridiag(L_{b-1}, D_b, U_b)`, and the block Thomas algorithm
+//!
+//! $$ S_0 = D_0,\quad X_b = S_b^{-1} U_b,\quad S_{b+1} = D_{b+1} - L_b X_b $$
+//!
+//! factorises it with dense kernels (partial-pivoting LU of each Schur complement `S_b`,
+//! matrix products for the updates) at `O(n_s m³)` cost for `n_s` stations of `m` DOFs; it is
+//! about ten times cheaper than the general sparse LU on the same matrix because the fill of
+//! the station blocks is dense anyway. Pivoting is within the blocks only, which is stable for
+//! the (nearly symmetric, positive definite) stiffness-dominated tangents of eq. 17.
+
+use faer::linalg::matmul::matmul;
+use faer::linalg::solvers::{PartialPivLu, SolveCore};
+use faer::{Accum, Conj, Mat, MatMut, MatRef, Par};
+
+/// Layout of a block-tridiagonal matrix: contiguous DOF ranges per block and, for every entry
+/// of the assembly pattern (in assembly order), its slot in the flat block storage.
+#[derive(Debug, Clone)]
+pub(crate) struct BlockLayout {
+    /// First DOF of each block (length `blocks + 1`).
+    offsets: Vec<usize>,
+    /// Start of `D_b`, `L_b` (block `(b+1, b)`) and `U_b` (block `(b, b+1)`) in the storage.
+    d_start: Vec<usize>,
+    l_start: Vec<usize>,
+    u_start: Vec<usize>,
+    storage_len: usize,
+    /// Storage slot of each assembled value.
+    map: Vec<u32>,
+}
+
+impl BlockLayout {
+    /// The layout for DOF blocks starting at `offsets` (increasing, last = DOF count) and the
+    /// assembly pattern `entries` (row, column); `None` if an entry couples blocks that are not
+    /// neighbours (then the general sparse LU is used).
+    pub(crate) fn new(offsets: Vec<usize>, entries: &[(usize, usize)]) -> Option<Self> {
+        let nb = offsets.len().checked_sub(1)?;
+        if nb == 0 {
+            return None;
+        }
+        let size = |b: usize| offsets[b + 1] - offsets[b];
+        let mut d_start = Vec::with_capacity(nb);
+        let mut l_start = Vec::with_capacity(nb);
+        let mut u_start = Vec::with_capacity(nb);
+        let mut len = 0;
+        for b in 0..nb {
+            d_start.push(len);
+            len += size(b) * size(b);
+        }
+        for b in 0..nb - 1 {
+            l_start.push(len);
+            len += size(b + 1) * size(b);
+            u_start.push(len);
+            len += size(b) * size(b + 1);
+        }
+        if len > u32::MAX as usize {
+            return None;
+        }
+        let n = *offsets.last()?;
+        // block of each DOF
+        let mut block = vec![0usize; n];
+        for b in 0..nb {
+            block[offsets[b]..offsets[b + 1]].fill(b);
+        }
+        let mut map = Vec::with_capacity(entries.len());
+        for &(r, c) in entries {
+            let (br, bc) = (block[r], block[c]);
+            let (lr, lc) = (r - offsets[br], c - offsets[bc]);
+            // column-major blocks
+            let slot = if br == bc {
+                d_start[br] + lr + size(br) * lc
+            } else if br == bc + 1 {
+                l_start[bc] + lr + size(br) * lc
+            } else if bc == br + 1 {
+                u_start[br] + lr + size(br) * lc
+            } else {
+                return None;
+            };
+            map.push(slot as u32);
+        }
+        Some(BlockLayout {
+            offsets,
+            d_start,
+            l_start,
+            u_start,
+            storage_len: len,
+            map,
+        })
+    }
+
+    fn blocks(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    fn size(&self, b: usize) -> usize {
+        self.offsets[b + 1] - self.offsets[b]
+    }
+
+    /// Factorise the matrix given by `values` in assembly order; `storage` is scratch.
+    pub(crate) fn factorise(&self, values: &[f64], storage: &mut Vec<f64>) -> BlockFactor {
+        storage.clear();
+        storage.resize(self.storage_len, 0.0);
+        for (v, slot) in values.iter().zip(&self.map) {
+            storage[*slot as usize] += v;
+        }
+        let nb = self.blocks();
+        let block = |start: usize, rows: usize, cols: usize| -> MatRef<'_, f64> {
+            MatRef::from_column_major_slice(&storage[start..start + rows * cols], rows, cols)
+        };
+        let mut lus = Vec::with_capacity(nb);
+        let mut xs: Vec<Mat<f64>> = Vec::with_capacity(nb.saturating_sub(1));
+        let mut ls = Vec::with_capacity(nb.saturating_sub(1));
+        for b in 0..nb {
+            let m = self.size(b);
+            let mut s = block(self.d_start[b], m, m).to_owned();
+            if b > 0 {
+                let l = block(self.l_start[b - 1], m, self.size(b - 1)).to_owned();
+                matmul(
+                    s.as_mut(),
+                    Accum::Add,
+                    l.as_ref(),
+                    xs[b - 1].as_ref(),
+                    -1.0,
+                    Par::Seq,
+                );
+                ls.push(l);
+            }
+            let lu = PartialPivLu::new(s.as_ref());
+            if b + 1 < nb {
+                let mut x = block(self.u_start[b], m, self.size(b + 1)).to_owned();
+                lu.solve_in_place_with_conj(Conj::No, x.as_mut());
+                xs.push(x);
+            }
+            lus.push(lu);
+        }
+        BlockFactor { lus, xs, ls }
+    }
+
+    /// Solve `J δ = rhs` in place with a factorisation of this layout.
+    pub(crate) fn solve(&self, factor: &BlockFactor, rhs: &mut [f64]) {
+        let nb = self.blocks();
+        // forward: y_b = S_b^{-1} (r_b - L_{b-1} y_{b-1})
+        for b in 0..nb {
+            let (lo, hi) = (self.offsets[b], self.offsets[b + 1]);
+            if b > 0 {
+                let (prev, cur) = rhs.split_at_mut(lo);
+                let y_prev = MatRef::from_column_major_slice(
+                    &prev[self.offsets[b - 1]..],
+                    self.size(b - 1),
+                    1,
+                );
+                let y = MatMut::from_column_major_slice_mut(&mut cur[..hi - lo], hi - lo, 1);
+                matmul(
+                    y,
+                    Accum::Add,
+                    factor.ls[b - 1].as_ref(),
+                    y_prev,
+                    -1.0,
+                    Par::Seq,
+                );
+            }
+            let y = MatMut::from_column_major_slice_mut(&mut rhs[lo..hi], hi - lo, 1);
+            factor.lus[b].solve_in_place_with_conj(Conj::No, y);
+        }
+        // backward: x_b = y_b - X_b x_{b+1}
+        for b in (0..nb.saturating_sub(1)).rev() {
+            let (lo, hi) = (self.offsets[b], self.offsets[b + 1]);
+            let (cur, next) = rhs.split_at_mut(hi);
+            let x_next =
+                MatRef::from_column_major_slice(&next[..self.size(b + 1)], self.size(b + 1), 1);
+            let y = MatMut::from_column_major_slice_mut(&mut cur[lo..], hi - lo, 1);
+            matmul(y, Accum::Add, factor.xs[b].as_ref(), x_next, -1.0, Par::Seq);
+        }
+    }
+}
+
+/// A block-tridiagonal factorisation: LU of each Schur complement `S_b`, the blocks
+/// `X_b = S_b^{-1} U_b` and the sub-diagonal blocks `L_b`.
+#[derive(Debug)]
+pub(crate) struct BlockFactor {
+    lus: Vec<PartialPivLu<f64>>,
+    xs: Vec<Mat<f64>>,
+    ls: Vec<Mat<f64>>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The block Thomas solve agrees with a dense LU solve of the same (diagonally dominant,
+    /// unsymmetric) block-tridiagonal matrix given as duplicated pattern entries.
+    #[test]
+    fn block_thomas_matches_dense_lu() {
+        let offsets = vec![0, 3, 7, 9, 12];
+        let n = 12;
+        let block = |g: usize| offsets.iter().rposition(|o| *o <= g).unwrap();
+        let mut entries = Vec::new();
+        let mut values = Vec::new();
+        let mut dense = Mat::<f64>::zeros(n, n);
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for r in 0..n {
+            for c in 0..n {
+                if block(r).abs_diff(block(c)) <= 1 {
+                    // two duplicates per entry, summed by the assembly
+                    for _ in 0..2 {
+                        let v = rnd() + if r == c { 4.0 } else { 0.0 };
+                        entries.push((r, c));
+                        values.push(v);
+                        dense[(r, c)] += v;
+                    }
+                }
+            }
+        }
+        let layout = BlockLayout::new(offsets.clone(), &entries).unwrap();
+        let factor = layout.factorise(&values, &mut Vec::new());
+        let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
+        let mut x = b.clone();
+        layout.solve(&factor, &mut x);
+        let mut y = Mat::<f64>::from_fn(n, 1, |i, _| b[i]);
+        PartialPivLu::new(dense.as_ref()).solve_in_place_with_conj(Conj::No, y.as_mut());
+        let err = (0..n).map(|i| (x[i] - y[(i, 0)]).abs()).fold(0.0, f64::max);
+        assert!(err < 1e-13, "block solve differs from dense LU by {err:e}");
+        // an entry coupling blocks 0 and 2 is not block tridiagonal
+        assert!(BlockLayout::new(offsets, &[(0, 8)]).is_none());
+    }
+}
