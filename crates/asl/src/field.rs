@@ -100,6 +100,17 @@ impl<L: Location> Field<L> {
             .zip(other.data.par_iter())
             .for_each(|(a, b)| *a = *b);
     }
+    /// `self = a * x + b * y` in one pass.
+    pub fn set_combination(&mut self, a: f64, x: &Self, b: f64, y: &Self) {
+        assert!(
+            self.shape == x.shape && x.shape == y.shape,
+            "field shapes differ"
+        );
+        self.data
+            .par_iter_mut()
+            .zip(x.data.par_iter().zip(y.data.par_iter()))
+            .for_each(|(s, (x, y))| *s = a * x + b * y);
+    }
     /// `self += alpha * other`.
     pub fn axpy(&mut self, alpha: f64, other: &Self) {
         assert_eq!(self.shape, other.shape, "field shapes differ");
@@ -189,6 +200,12 @@ impl VectorField {
         self.x.fill(v);
         self.y.fill(v);
         self.z.fill(v);
+    }
+    /// `self = a * x + b * y` componentwise.
+    pub fn set_combination(&mut self, a: f64, x: &Self, b: f64, y: &Self) {
+        self.x.set_combination(a, &x.x, b, &y.x);
+        self.y.set_combination(a, &x.y, b, &y.y);
+        self.z.set_combination(a, &x.z, b, &y.z);
     }
     /// `self += alpha * other`.
     pub fn axpy(&mut self, alpha: f64, other: &Self) {

@@ -254,11 +254,8 @@ impl Simulation {
                 m.polymer_force.fill(0.0);
                 stress.add_divergence(g, 1.0, !top_is_traction, &mut m.polymer_force);
             }
-            s.rhs.copy_from(&m.velocity);
-            if m.history {
-                s.rhs.axpy(-0.5, &m.velocity_old);
-                s.rhs.axpy(0.5, &m.velocity);
-            }
+            s.rhs
+                .set_combination(w_new, &m.velocity, w_old, &m.velocity_old);
             stress.advance(g, &s.rhs, dt, t1)?;
             s.polymer.fill(0.0);
             stress.add_divergence(g, 1.0, !top_is_traction, &mut s.polymer);
