@@ -271,7 +271,17 @@ impl FmuArchive {
                         messages,
                     })
                 } else {
-                    let mut message = format!("fmi2Instantiate failed ({error})");
+                    let cause = error_chain(&error);
+                    let mut message = format!("fmi2Instantiate failed ({cause})");
+                    if cause.contains("undefined symbol: _Py")
+                        || cause.contains("undefined symbol: Py")
+                    {
+                        message.push_str(
+                            "; the binary expects the Python C API in the host process (an FMU \
+                             packaged by pythonfmu): run metachron with \
+                             LD_PRELOAD=/path/to/libpython3.X.so of the Python that built it",
+                        );
+                    }
                     if !messages.is_empty() {
                         message.push_str("; the FMU logged: ");
                         message.push_str(&messages.join(" | "));
@@ -285,6 +295,19 @@ impl FmuArchive {
             }
         }
     }
+}
+
+/// An error with all its causes (fmi-rs reports a failed `dlopen` as the outer error and the
+/// loader's own message, e.g. an undefined symbol, as its source).
+fn error_chain(error: &dyn std::error::Error) -> String {
+    let mut text = error.to_string();
+    let mut source = error.source();
+    while let Some(cause) = source {
+        text.push_str(": ");
+        text.push_str(&cause.to_string());
+        source = cause.source();
+    }
+    text
 }
 
 /// Extracts `fmu` into `dir`, refusing entries that escape it.
