@@ -33,6 +33,7 @@ use crate::spline::CubicSpline;
 use crate::structure::{NodalLoad, Structure};
 use crate::units;
 use nalgebra::{Matrix3, Rotation3, Vector3};
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Load on one centreline station for the coming step, SI (see [`NodalLoad`] for the
@@ -56,6 +57,25 @@ impl CentrelineLoad {
             reference_velocity: Vector3::zeros(),
         }
     }
+}
+
+/// The dynamic state of an [`Axoneme`] as plain arrays in the solver's internal units
+/// ([`crate::units`]: µm, ms; a conversion to SI would not round-trip exactly): node
+/// positions, rotations, velocities and angular velocities, and the cilium phase offset.
+/// Restoring it with [`Axoneme::set_state`] reproduces every bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxonemeState {
+    /// Node positions (µm).
+    pub positions: Vec<[f64; 3]>,
+    /// Node rotation matrices, column-major.
+    pub rotations: Vec<[f64; 9]>,
+    /// Node velocities (µm/ms = mm/s).
+    pub velocities: Vec<[f64; 3]>,
+    /// Node angular velocities (rad/ms).
+    pub angular_velocities: Vec<[f64; 3]>,
+    /// Cilium phase offset φ (rad), see [`Axoneme::set_phase`].
+    pub phase: f64,
 }
 
 /// Number of outer doublets.
@@ -513,6 +533,30 @@ impl Axoneme {
                     / MICROTUBULES as f64
             })
             .collect()
+    }
+
+    /// The dynamic state (bit-exact snapshot).
+    pub fn state(&self) -> AxonemeState {
+        let (x, r, v, w) = self.structure.raw_state();
+        AxonemeState {
+            positions: x,
+            rotations: r,
+            velocities: v,
+            angular_velocities: w,
+            phase: self.phase_offset,
+        }
+    }
+
+    /// Restore a state taken with [`Axoneme::state`] from an axoneme of the same
+    /// configuration.
+    pub fn set_state(&mut self, state: &AxonemeState) -> Result<()> {
+        self.structure.set_raw_state(
+            &state.positions,
+            &state.rotations,
+            &state.velocities,
+            &state.angular_velocities,
+        )?;
+        self.set_phase(state.phase)
     }
 
     /// Static equilibrium under the current loads with the dynein forces frozen at `time` (s).

@@ -62,8 +62,8 @@ pub mod phase;
 
 pub mod axoneme;
 
-pub use axoneme::{Axoneme, CentrelineLoad};
+pub use axoneme::{Axoneme, AxonemeState, CentrelineLoad};
 pub use config::{AxonemeConfig, DyneinForcing, DyneinWave};
 pub use error::{AxonemeError, Result};
-pub use solver::{Bdf2, NewtonParameters, Rk23, Rk23Parameters, SolveReport};
+pub use solver::{Bdf2, Bdf2History, NewtonParameters, Rk23, Rk23Parameters, SolveReport};
 pub use structure::{NodalLoad, Structure};

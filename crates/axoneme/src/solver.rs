@@ -264,12 +264,16 @@ impl Structure {
 #[derive(Debug, Clone)]
 pub struct Bdf2 {
     newton: NewtonParameters,
-    history: Option<History>,
+    history: Option<Bdf2History>,
     reuse_tangent: bool,
 }
 
-#[derive(Debug, Clone)]
-struct History {
+/// The BDF2 history (internal units): the last step size, the last increment `Δ_n` and the
+/// velocity `v_{n-1}`; saved and restored with [`Bdf2::history`] / [`Bdf2::set_history`] for an
+/// exact continuation.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Bdf2History {
     step: f64,
     delta: Vec<f64>,
     velocity: Vec<f64>,
@@ -292,6 +296,16 @@ impl Bdf2 {
     pub fn with_tangent_reuse(mut self, reuse: bool) -> Self {
         self.reuse_tangent = reuse;
         self
+    }
+
+    /// The history of the last step (`None` before the first or after [`Bdf2::reset`]).
+    pub fn history(&self) -> Option<&Bdf2History> {
+        self.history.as_ref()
+    }
+
+    /// Replace the history (e.g. when an FMU state is restored).
+    pub fn set_history(&mut self, history: Option<Bdf2History>) {
+        self.history = history;
     }
 
     /// Forget the history (next step is backward Euler), e.g. after the state was changed.
@@ -472,7 +486,7 @@ impl Bdf2 {
         let delta = structure.difference(&base);
         let v1 = velocity_of(&delta);
         structure.scatter_velocity(&v1);
-        self.history = Some(History {
+        self.history = Some(Bdf2History {
             step: h,
             delta,
             velocity: v_n,

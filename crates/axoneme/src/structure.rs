@@ -906,6 +906,56 @@ impl Structure {
         }
     }
 
+    /// Node positions, rotations (column-major), velocities and angular velocities in the
+    /// internal units of [`crate::units`] (a unit conversion would not round-trip exactly).
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn raw_state(&self) -> (Vec<[f64; 3]>, Vec<[f64; 9]>, Vec<[f64; 3]>, Vec<[f64; 3]>) {
+        let v3 =
+            |v: &Vec<Vector3<f64>>| -> Vec<[f64; 3]> { v.iter().map(|a| (*a).into()).collect() };
+        let rot = self
+            .r
+            .iter()
+            .map(|r| {
+                let mut m = [0.0; 9];
+                m.copy_from_slice(r.matrix().as_slice());
+                m
+            })
+            .collect();
+        (v3(&self.x), rot, v3(&self.vel), v3(&self.omega))
+    }
+
+    /// Restore a state of [`Structure::raw_state`] (same node count).
+    pub(crate) fn set_raw_state(
+        &mut self,
+        x: &[[f64; 3]],
+        r: &[[f64; 9]],
+        v: &[[f64; 3]],
+        w: &[[f64; 3]],
+    ) -> Result<()> {
+        let n = self.kind.len();
+        for (name, len) in [
+            ("positions", x.len()),
+            ("rotations", r.len()),
+            ("velocities", v.len()),
+            ("angular velocities", w.len()),
+        ] {
+            if len != n {
+                return Err(AxonemeError::LengthMismatch {
+                    name,
+                    expected: n,
+                    actual: len,
+                });
+            }
+        }
+        for k in 0..n {
+            self.x[k] = Vector3::from(x[k]);
+            self.r[k] = Rotation3::from_matrix_unchecked(Matrix3::from_column_slice(&r[k]));
+            self.vel[k] = Vector3::from(v[k]);
+            self.omega[k] = Vector3::from(w[k]);
+        }
+        Ok(())
+    }
+
     /// Lumped mass per DOF (internal units).
     pub(crate) fn dof_mass(&self) -> Vec<f64> {
         let mut m = vec![0.0; self.ndof];
