@@ -1,0 +1,491 @@
+//! The structural FMU of the cilia interface (`docs/interface.md`) for the 9+2 axoneme of
+//! `metachron-axoneme`: microtubule beams, nexin links, spokes, membrane and sheath, driven by
+//! the dynein forces of eq. 12 (paper Sections 2, 3.2, 3.4, 5).
+//!
+//! It has the variables of the `Filament` FMU (less its `theta0`), so it replaces that FMU in a
+//! scenario by changing one line. The n_B + 1 centreline stations (the average of the eleven
+//! microtubule nodes, the paper's `F`) are the interface nodes: with n_B = 20 there are 21, as
+//! `Rft.fmu` expects. Inputs `Frest` and `R` act on the membrane nodes of each station, with the
+//! resistance implicit inside the step (`F = Frest - R v`). Each cilium is integrated by BDF2
+//! with full Newton (no Jacobian kept between steps, so that a restored FMU state continues
+//! bit for bit), one BDF2 step per communication step; cilia are stepped in parallel with rayon.
+//!
+//! Each cilium starts at rest in the static equilibrium of its dynein forces at the start time
+//! (no impulsive onset of the motors). The boolean parameter `phase_adaptation` (default false)
+//! turns on the work-minimising phase update of Section 5 after every step.
+
+use metachron_axoneme::{
+    Axoneme, AxonemeConfig, AxonemeError, AxonemeState, Bdf2, Bdf2History, CentrelineLoad,
+    DyneinForcing, NewtonParameters,
+};
+use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
+use metachron_interface::{CiliaLayout, Slot, fields};
+use nalgebra::{Matrix3, Vector3};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// Identity of one packaging (section `[fmu]` of `config.toml`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Identity {
+    /// `modelIdentifier` (and model name), e.g. `"Axoneme"`.
+    pub model_identifier: String,
+}
+
+/// The row of cilia.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Row {
+    /// Number of cilia (fixes the variable table).
+    pub count: usize,
+    /// Base spacing along y (m); cilium m (0-based) at `(0, m spacing, 0)`.
+    pub spacing: f64,
+    /// Phase lag (rad): cilium m starts with phase `φ = m phase_lag`.
+    pub phase_lag: f64,
+}
+
+/// Integration settings (numerical).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Integration {
+    /// Load increments of the initial static equilibrium.
+    pub initial_load_steps: usize,
+    /// Newton tolerances of the BDF2 steps and of the initial equilibrium.
+    pub newton: NewtonParameters,
+}
+
+/// `resources/config.toml` of the axoneme FMU (unknown keys are errors).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Config {
+    /// Packaging identity.
+    pub fmu: Identity,
+    /// The row of cilia.
+    pub row: Row,
+    /// The axoneme (fields left out take the paper's values, `AxonemeConfig::paper`).
+    pub axoneme: AxonemeConfig,
+    /// Dynein forcing, eq. 12 (the same for every cilium, shifted by its phase).
+    pub dynein: DyneinForcing,
+    /// Newton settings.
+    pub integration: Integration,
+}
+
+impl Config {
+    fn layout(&self) -> CiliaLayout {
+        CiliaLayout::new(
+            self.row.count,
+            self.axoneme.elements_per_microtubule + 1,
+            &FIELDS,
+        )
+    }
+
+    fn beat_frequency(&self) -> f64 {
+        self.dynein.angular_frequency / (2.0 * std::f64::consts::PI)
+    }
+}
+
+/// The per-cilium variables, in value-reference order.
+const FIELDS: [metachron_interface::Field; 8] = [
+    fields::BASE,
+    fields::PHASE_OFFSET,
+    fields::FORCE_AT_REST,
+    fields::RESISTANCE,
+    fields::POSITION,
+    fields::VELOCITY,
+    fields::PHASE,
+    fields::POWER,
+];
+const BASE: usize = 0;
+const PHI: usize = 1;
+const FREST: usize = 2;
+const R: usize = 3;
+const POSITION: usize = 4;
+const VELOCITY: usize = 5;
+const PHASE: usize = 6;
+const POWER: usize = 7;
+
+/// One cilium: its axoneme, integrator and the outputs of the last communication point.
+#[derive(Debug)]
+struct Cilium {
+    axoneme: Axoneme,
+    bdf2: Bdf2,
+    /// Centreline positions (m, relative to the base) and velocities (m/s).
+    r: Vec<Vector3<f64>>,
+    v: Vec<Vector3<f64>>,
+    /// Mean dynein power over the last step (W).
+    power: f64,
+}
+
+impl Cilium {
+    fn new(c: &Config, phi: f64) -> Result<Self, AxonemeError> {
+        let mut axoneme = Axoneme::new(&c.axoneme)?;
+        axoneme.set_dynein(&c.dynein)?;
+        axoneme.set_phase(phi)?;
+        let bdf2 = Bdf2::new(c.integration.newton)?.with_tangent_reuse(false);
+        let mut cilium = Cilium {
+            axoneme,
+            bdf2,
+            r: Vec::new(),
+            v: Vec::new(),
+            power: 0.0,
+        };
+        cilium.refresh_outputs();
+        Ok(cilium)
+    }
+
+    fn refresh_outputs(&mut self) {
+        self.r = self.axoneme.centreline();
+        self.v = self.axoneme.centreline_velocity();
+    }
+
+    fn step(
+        &mut self,
+        time: f64,
+        h: f64,
+        loads: &[CentrelineLoad],
+        adapt: bool,
+    ) -> Result<(), AxonemeError> {
+        self.axoneme.set_centreline_loads(loads)?;
+        let before = self.axoneme.attachment_distances();
+        self.axoneme.step(&mut self.bdf2, time, h)?;
+        let phi = self.axoneme.phase();
+        let (work, _) = self.axoneme.dynein_work(&before, time, h, phi)?;
+        self.power = work / h;
+        if adapt {
+            self.axoneme.adapt_phase(&before, time, h)?;
+        }
+        self.refresh_outputs();
+        Ok(())
+    }
+}
+
+/// What the FMU state holds (the axonemes are rebuilt from the configuration, then their
+/// dynamic state and BDF2 history are restored exactly).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Saved {
+    /// The configuration as TOML text.
+    config: String,
+    start_time: f64,
+    time: f64,
+    bases: Vec<[f64; 3]>,
+    phis: Vec<f64>,
+    adapt: bool,
+    states: Vec<AxonemeState>,
+    histories: Vec<Option<Bdf2History>>,
+    powers: Vec<f64>,
+    frest: Vec<Vec<[f64; 3]>>,
+    resistance: Vec<Vec<[f64; 9]>>,
+    stale: bool,
+}
+
+/// The axoneme FMU.
+#[derive(Debug, Serialize, Deserialize)]
+#[serde(try_from = "Saved", into = "Saved")]
+pub struct AxonemeFmu {
+    config: Config,
+    layout: CiliaLayout,
+    start_time: f64,
+    /// Time of the current communication point (s).
+    time: f64,
+    bases: Vec<[f64; 3]>,
+    phis: Vec<f64>,
+    /// Section 5 phase adaptation on.
+    adapt: bool,
+    cilia: Vec<Cilium>,
+    frest: Vec<Vec<[f64; 3]>>,
+    /// Row-major 3x3 per node.
+    resistance: Vec<Vec<[f64; 9]>>,
+    /// Parameters changed since the cilia were initialised.
+    stale: bool,
+}
+
+impl Clone for AxonemeFmu {
+    fn clone(&self) -> Self {
+        Saved::from(self)
+            .try_into()
+            .expect("a saved state restores")
+    }
+}
+
+impl From<&AxonemeFmu> for Saved {
+    fn from(m: &AxonemeFmu) -> Self {
+        Saved {
+            config: toml::to_string(&m.config).unwrap_or_default(),
+            start_time: m.start_time,
+            time: m.time,
+            bases: m.bases.clone(),
+            phis: m.phis.clone(),
+            adapt: m.adapt,
+            states: m.cilia.iter().map(|c| c.axoneme.state()).collect(),
+            histories: m.cilia.iter().map(|c| c.bdf2.history().cloned()).collect(),
+            powers: m.cilia.iter().map(|c| c.power).collect(),
+            frest: m.frest.clone(),
+            resistance: m.resistance.clone(),
+            stale: m.stale,
+        }
+    }
+}
+
+impl From<AxonemeFmu> for Saved {
+    fn from(m: AxonemeFmu) -> Self {
+        Saved::from(&m)
+    }
+}
+
+impl TryFrom<Saved> for AxonemeFmu {
+    type Error = String;
+    fn try_from(s: Saved) -> Result<Self, String> {
+        let config: Config = toml::from_str(&s.config).map_err(|e| e.to_string())?;
+        let mut cilia = Vec::with_capacity(s.states.len());
+        for (((state, history), power), phi) in
+            s.states.iter().zip(s.histories).zip(&s.powers).zip(&s.phis)
+        {
+            let mut c = Cilium::new(&config, *phi).map_err(|e| e.to_string())?;
+            c.axoneme.set_state(state).map_err(|e| e.to_string())?;
+            c.bdf2.set_history(history);
+            c.power = *power;
+            c.refresh_outputs();
+            cilia.push(c);
+        }
+        Ok(AxonemeFmu {
+            layout: config.layout(),
+            config,
+            start_time: s.start_time,
+            time: s.time,
+            bases: s.bases,
+            phis: s.phis,
+            adapt: s.adapt,
+            cilia,
+            frest: s.frest,
+            resistance: s.resistance,
+            stale: s.stale,
+        })
+    }
+}
+
+/// Maps an axoneme error to the FMI status a master acts on: a step that did not converge is
+/// rejected (`fmi2Discard`, retry smaller), anything else is an error.
+fn model_error(cilium: usize, time: f64, e: AxonemeError) -> ModelError {
+    match e {
+        AxonemeError::NewtonDiverged { .. }
+        | AxonemeError::SingularTangent { .. }
+        | AxonemeError::NonFinite { .. } => ModelError::StepRejected {
+            time,
+            reason: format!("cilium {}: {e}", cilium + 1),
+        },
+        other => ModelError::Solver {
+            time,
+            message: format!("cilium {}: {other}", cilium + 1),
+        },
+    }
+}
+
+impl AxonemeFmu {
+    /// (Re)build every cilium at its phase and bring it to the static equilibrium of its
+    /// dynein forces at the start time.
+    fn initialise_cilia(&mut self) -> Result<(), ModelError> {
+        let c = &self.config;
+        let t0 = self.start_time;
+        let cilia: Result<Vec<Cilium>, ModelError> = self
+            .phis
+            .par_iter()
+            .enumerate()
+            .map(|(i, phi)| {
+                let mut cilium = Cilium::new(c, *phi).map_err(|e| model_error(i, t0, e))?;
+                cilium
+                    .axoneme
+                    .solve_static(t0, c.integration.initial_load_steps, &c.integration.newton)
+                    .map_err(|e| model_error(i, t0, e))?;
+                cilium.refresh_outputs();
+                Ok(cilium)
+            })
+            .collect();
+        self.cilia = cilia?;
+        self.time = t0;
+        self.stale = false;
+        Ok(())
+    }
+}
+
+impl FmuModel for AxonemeFmu {
+    type Config = Config;
+
+    fn load_config(resources: &Resources) -> Result<Config, ModelError> {
+        resources.require_toml("config.toml")
+    }
+
+    fn info(c: &Config) -> ModelInfo {
+        let f = c.beat_frequency();
+        ModelInfo {
+            model_name: c.fmu.model_identifier.clone(),
+            model_identifier: c.fmu.model_identifier.clone(),
+            description: format!(
+                "Row of {} 9+2 axonemes ({} centreline nodes each: 11 microtubule beams, nexin \
+                 links, spokes, membrane) clamped at the epithelium and driven by dynein forces; \
+                 structural side of the metachron cilia interface",
+                c.row.count,
+                c.axoneme.elements_per_microtubule + 1
+            ),
+            start_time: 0.0,
+            // a short default experiment (4 communication steps of 1/200 beat) keeps the
+            // stand-alone check fast; a scenario sets its own times
+            stop_time: 4.0 / (200.0 * f),
+            step_size: 1.0 / (200.0 * f),
+        }
+    }
+
+    fn variables(c: &Config) -> Vec<Variable> {
+        let layout = c.layout();
+        let mut variables = layout.variables(
+            |slot| match slot.field {
+                BASE if slot.index == 1 => slot.cilium as f64 * c.row.spacing,
+                PHI => slot.cilium as f64 * c.row.phase_lag,
+                _ => 0.0,
+            },
+            |_| Vec::new(),
+        );
+        variables.push(Variable::boolean_parameter(
+            "phase_adaptation",
+            "Adapt each cilium's phase after every step by the work-minimising update of the \
+             paper's Section 5 (true), or keep the phases fixed (false)",
+            false,
+        ));
+        variables
+    }
+
+    fn instantiate(c: &Config, _: &Logger) -> Result<Self, ModelError> {
+        let n = c.row.count;
+        let nodes = c.axoneme.elements_per_microtubule + 1;
+        let config_error = |e: AxonemeError| ModelError::Config {
+            file: "config.toml".into(),
+            message: e.to_string(),
+        };
+        c.axoneme.validate().map_err(config_error)?;
+        let phis: Vec<f64> = (0..n).map(|i| i as f64 * c.row.phase_lag).collect();
+        let cilia = phis
+            .iter()
+            .map(|phi| Cilium::new(c, *phi).map_err(config_error))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            layout: c.layout(),
+            config: c.clone(),
+            start_time: 0.0,
+            time: 0.0,
+            bases: (0..n)
+                .map(|i| [0.0, i as f64 * c.row.spacing, 0.0])
+                .collect(),
+            phis,
+            adapt: false,
+            cilia,
+            frest: vec![vec![[0.0; 3]; nodes]; n],
+            resistance: vec![vec![[0.0; 9]; nodes]; n],
+            stale: true,
+        })
+    }
+
+    fn setup_experiment(&mut self, start_time: f64, _: Option<f64>, _: Option<f64>) {
+        self.start_time = start_time;
+        self.stale = true;
+    }
+
+    fn exit_initialization(&mut self, _: &Logger) -> Result<(), ModelError> {
+        self.initialise_cilia()
+    }
+
+    fn prepare_outputs(&mut self) -> Result<(), ModelError> {
+        if self.stale {
+            self.initialise_cilia()?;
+        }
+        Ok(())
+    }
+
+    fn do_step(&mut self, time: f64, h: f64, _: &Logger) -> Result<StepResult, ModelError> {
+        let backup = Saved::from(&*self);
+        let adapt = self.adapt;
+        let result = self
+            .cilia
+            .par_iter_mut()
+            .zip(self.frest.par_iter().zip(self.resistance.par_iter()))
+            .enumerate()
+            .try_for_each(|(i, (cilium, (force, resistance)))| {
+                let loads: Vec<CentrelineLoad> = force
+                    .iter()
+                    .zip(resistance)
+                    .map(|(f, r)| CentrelineLoad {
+                        force: Vector3::from(*f),
+                        resistance: Matrix3::from_row_slice(r),
+                        reference_velocity: Vector3::zeros(),
+                    })
+                    .collect();
+                cilium
+                    .step(time, h, &loads, adapt)
+                    .map_err(|e| model_error(i, time + h, e))
+            });
+        if let Err(e) = result {
+            *self = backup.try_into().map_err(ModelError::Fatal)?;
+            return Err(e);
+        }
+        self.time = time + h;
+        Ok(StepResult::Completed)
+    }
+
+    fn get_real(&self, vr: u32) -> f64 {
+        let Some(Slot {
+            cilium: i,
+            field,
+            index,
+        }) = self.layout.locate(vr)
+        else {
+            return f64::NAN;
+        };
+        let cilium = &self.cilia[i];
+        match field {
+            BASE => self.bases[i][index],
+            PHI => self.phis[i],
+            FREST => self.frest[i][index / 3][index % 3],
+            R => self.resistance[i][index / 9][index % 9],
+            POSITION => cilium.r[index / 3][index % 3] + self.bases[i][index % 3],
+            VELOCITY => cilium.v[index / 3][index % 3],
+            // ψ = ω t - φ (eq. 12), unwrapped
+            PHASE => self.config.dynein.angular_frequency * self.time - cilium.axoneme.phase(),
+            POWER => cilium.power,
+            _ => f64::NAN,
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        let Some(Slot {
+            cilium: i,
+            field,
+            index,
+        }) = self.layout.locate(vr)
+        else {
+            return Ok(());
+        };
+        match field {
+            BASE => {
+                self.bases[i][index] = value;
+                self.stale = true;
+            }
+            PHI => {
+                self.phis[i] = value;
+                self.stale = true;
+            }
+            FREST => self.frest[i][index / 3][index % 3] = value,
+            R => self.resistance[i][index / 9][index % 9] = value,
+            _ => {}
+        }
+        Ok(())
+    }
+
+    fn get_boolean(&self, _: u32) -> bool {
+        self.adapt
+    }
+
+    fn set_boolean(&mut self, _: u32, value: bool) -> Result<(), ModelError> {
+        self.adapt = value;
+        Ok(())
+    }
+}
+
+metachron_fmi::export_fmu!(AxonemeFmu);
