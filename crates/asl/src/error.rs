@@ -59,6 +59,20 @@ pub enum AslError {
         /// Its value (dimensionless).
         value: f64,
     },
+    /// The iterative solve of the interface terms of the viscous stress did not converge.
+    #[error(
+        "{solver} did not converge at t = {time:e} s: relative residual {residual:e} after {iterations} iterations"
+    )]
+    NotConverged {
+        /// Simulated time \[s\] at the end of the failed step.
+        time: f64,
+        /// Which solve.
+        solver: &'static str,
+        /// Iterations spent.
+        iterations: usize,
+        /// Final residual relative to the tolerance scale.
+        residual: f64,
+    },
     /// A field or probe could not be written.
     #[error("output error on `{path}`: {message}")]
     Output {

@@ -5,12 +5,14 @@
 //! mucus layer (Section 3.3.2, convective term kept). x is the depth (x = 0 the epithelium,
 //! no-slip), y and z are periodic; the top of the mucus is flat and driven by a time-periodic air
 //! shear stress. Finite volumes on a staggered grid, projection with a gauge variable (eq. 13),
-//! Crank-Nicolson diffusion with the extrapolations of eq. 15, an FFT + tridiagonal fast solver
-//! for the Poisson and the implicit diffusion equations, and LeVeque's wave-propagation method
-//! for the viscoelastic stress.
+//! Crank-Nicolson for the full viscous stress $\nabla\cdot(\mu(\nabla\vec v+\nabla\vec v^T))$
+//! across the viscosity jump with the extrapolations of eq. 15, an FFT + tridiagonal fast solver
+//! for the Poisson and the implicit diffusion equations (also the preconditioner of a GMRES for
+//! the interface coupling of the stress), and LeVeque's wave-propagation method for the
+//! viscoelastic stress.
 //!
 //! Modules in dependency order: [`error`] -> [`grid`] -> [`field`] -> [`operators`] ->
-//! [`poisson`] -> [`stokes`] / [`viscoelastic`] -> [`model`] -> [`time_stepping`] -> [`output`].
+//! [`poisson`] -> [`krylov`] -> [`stokes`] / [`viscoelastic`] -> [`model`] -> [`time_stepping`] -> [`output`].
 //!
 //! ```
 //! use metachron_asl::{AslParameters, GridParameters, Simulation, TopBoundary};
@@ -25,6 +27,7 @@
 pub mod error;
 pub mod field;
 pub mod grid;
+pub mod krylov;
 pub mod model;
 pub mod operators;
 pub mod output;

@@ -59,6 +59,23 @@ pub struct NumericalParameters {
     pub cfl_limit: f64,
     /// Limiter of the wave-propagation stress advection (default: monotonised central).
     pub limiter: Limiter,
+    /// Relative tolerance of the GMRES iteration that adds the interface terms of the full
+    /// viscous stress to the Crank-Nicolson solve (default: `1e-8`; see
+    /// [`crate::time_stepping`]). The residual is measured against the size of the interface
+    /// right-hand side and of the coupling term.
+    #[serde(default = "default_interface_tolerance")]
+    pub interface_tolerance: f64,
+    /// Largest number of those GMRES iterations per step (default: `30`); above it a step
+    /// returns [`AslError::NotConverged`].
+    #[serde(default = "default_interface_iterations")]
+    pub interface_max_iterations: usize,
+}
+
+fn default_interface_tolerance() -> f64 {
+    1e-8
+}
+fn default_interface_iterations() -> usize {
+    30
 }
 
 impl Default for NumericalParameters {
@@ -66,6 +83,8 @@ impl Default for NumericalParameters {
         Self {
             cfl_limit: 0.5,
             limiter: Limiter::MonotonizedCentral,
+            interface_tolerance: default_interface_tolerance(),
+            interface_max_iterations: default_interface_iterations(),
         }
     }
 }
@@ -146,6 +165,7 @@ impl AslParameters {
         positive("mucus_viscosity", self.mucus_viscosity)?;
         positive("density", self.density)?;
         positive("cfl_limit", self.numerics.cfl_limit)?;
+        positive("interface_tolerance", self.numerics.interface_tolerance)?;
         if !(0.0..1.0).contains(&self.interface_polymer_share) {
             return Err(AslError::InvalidParameter {
                 name: "interface_polymer_share",

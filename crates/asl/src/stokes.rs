@@ -10,9 +10,15 @@
 //! half-cell differences in series give the face conductance
 //! $K = 1 / (h_1/(2\mu_1) + (1-\theta) h_2/(2\mu_s))$, which is exact for piecewise-linear
 //! profiles. With $\theta = 0$ (Newtonian mucus) this is the usual harmonic mean.
+//!
+//! The per-component operators are the whole viscous stress where $\mu$ is uniform. At the
+//! interface the transposed-gradient part of $\nabla\cdot(\mu(\nabla\vec v + \nabla\vec v^T))$
+//! and the gauge commutator add the [`InterfaceCoupling`] operator $T'$, which couples the
+//! components; [`crate::time_stepping`] solves it implicitly with the per-component solves as
+//! preconditioner.
 
-use crate::field::Field;
-use crate::grid::{CartesianGrid, Location};
+use crate::field::{Field, VectorField};
+use crate::grid::{CartesianGrid, Center, Location};
 use crate::poisson::XLineOperator;
 
 /// Viscosity \[Pa s\] of the shear stress $\sigma_{xy}, \sigma_{xz}$ on interior x-face `f`: the
@@ -166,5 +172,179 @@ impl ViscousOperator {
             }
         }
         cn
+    }
+}
+
+/// The interface part of the full viscous stress $\nabla\cdot(\mu(\nabla\vec v + \nabla\vec v^T))$
+/// that the per-component operators [`ViscousOperator`] leave out.
+///
+/// On the MAC grid, with $\sigma_{xx} = 2\mu_i\delta_x v_x$ in the cells, $\sigma_{xy} =
+/// \mu_e(\delta_x v_y + \delta_y v_x)$ on the x-face edges ($\mu_e$ the [`edge_viscosity`], the
+/// interface share $\theta$ included) and so on, the discrete stress divergence is
+/// $V\vec v = L\vec v + T'\vec v + G(\mu D\vec v)$, where $L$ is the per-component operator and
+/// the last term vanishes on the divergence-free $\vec v$ of the projection. Where $\mu$ is uniform
+/// the difference operators commute and $T' = 0$; it lives on the interface x-face plane
+/// ($T'_x$) and on the two cell planes next to it ($T'_y$, $T'_z$):
+///
+/// $$ T'_x = \tfrac{1}{h_c}\big[(\mu_e-\mu_2)(\delta_y v_y+\delta_z v_z)_2
+///          - (\mu_e-\mu_1)(\delta_y v_y+\delta_z v_z)_1\big],\quad
+///    T'_{y,1} = \tfrac{\mu_e-\mu_1}{h_1}\,\delta_y v_x,\quad
+///    T'_{y,2} = -\tfrac{\mu_e-\mu_2}{h_2}\,\delta_y v_x , $$
+///
+/// (1 the PCL cell below, 2 the mucus cell above the interface, $h_c$ the distance of their
+/// centres), and likewise for z. With it the interface traction is
+/// $\mu_e(\delta_x v_y + \delta_y v_x)$ on both sides (eq. 14). Applied to a gradient it gives the
+/// gauge commutator $L G\phi - G(\mu\nabla_h^2\phi) = T'G\phi$.
+///
+/// The operator maps the *interface band* (the five planes `[x(I), y(I-1), y(I), z(I-1),
+/// z(I)]`, I the interface index, each `ny * nz` long) to itself.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InterfaceCoupling {
+    interface: usize,
+    plane: usize,
+    ny: usize,
+    nz: usize,
+    dy: f64,
+    dz: f64,
+    /// $(\mu_e - \mu_1)$ and $(\mu_e - \mu_2)$ \[Pa s\].
+    excess: [f64; 2],
+    /// $1/h_c$, $1/h_1$, $1/h_2$ \[1/m\].
+    inverse_spacing: [f64; 3],
+}
+
+impl InterfaceCoupling {
+    /// The coupling of `grid` with cell viscosities `mu` and interface share `share`; `None`
+    /// without an interface or where it vanishes (equal viscosities, no share).
+    pub fn new(grid: &CartesianGrid, mu: &[f64], share: f64) -> Option<Self> {
+        let i = grid.pcl_cells();
+        if i == 0 || grid.mucus_cells() == 0 {
+            return None;
+        }
+        let mu_e = edge_viscosity(grid, mu, share, i);
+        let excess = [mu_e - mu[i - 1], mu_e - mu[i]];
+        if excess.iter().all(|e| e.abs() <= 1e-14 * mu_e) {
+            return None;
+        }
+        Some(Self {
+            interface: i,
+            plane: grid.ny() * grid.nz(),
+            ny: grid.ny(),
+            nz: grid.nz(),
+            dy: grid.dy(),
+            dz: grid.dz(),
+            excess,
+            inverse_spacing: [
+                1.0 / grid.dx_centres(i),
+                1.0 / grid.dx(i - 1),
+                1.0 / grid.dx(i),
+            ],
+        })
+    }
+
+    /// Length of a band vector (five planes).
+    pub fn band_len(&self) -> usize {
+        5 * self.plane
+    }
+
+    /// Largest row sum of $|T'|$ \[Pa s/m²\] (a scale for residuals).
+    pub fn norm_bound(&self) -> f64 {
+        let [ic, i1, i2] = self.inverse_spacing;
+        let [e1, e2] = self.excess.map(f64::abs);
+        let d = 2.0 / self.dy + 2.0 / self.dz;
+        (ic * (e1 + e2) * d).max((e1 * i1).max(e2 * i2) * 2.0 / self.dy.min(self.dz))
+    }
+
+    /// Copies the band planes of `v` into `band`.
+    pub fn gather(&self, v: &VectorField, band: &mut [f64]) {
+        let (i, p) = (self.interface, self.plane);
+        band[..p].copy_from_slice(v.x.plane(i));
+        band[p..2 * p].copy_from_slice(v.y.plane(i - 1));
+        band[2 * p..3 * p].copy_from_slice(v.y.plane(i));
+        band[3 * p..4 * p].copy_from_slice(v.z.plane(i - 1));
+        band[4 * p..].copy_from_slice(v.z.plane(i));
+    }
+
+    /// Adds `alpha * band` into the band planes of `v`.
+    pub fn scatter_add(&self, alpha: f64, band: &[f64], v: &mut VectorField) {
+        let (i, p) = (self.interface, self.plane);
+        let add = |dst: &mut [f64], src: &[f64]| {
+            dst.iter_mut().zip(src).for_each(|(d, s)| *d += alpha * s);
+        };
+        add(v.x.plane_mut(i), &band[..p]);
+        add(v.y.plane_mut(i - 1), &band[p..2 * p]);
+        add(v.y.plane_mut(i), &band[2 * p..3 * p]);
+        add(v.z.plane_mut(i - 1), &band[3 * p..4 * p]);
+        add(v.z.plane_mut(i), &band[4 * p..]);
+    }
+
+    /// Overwrites the band planes of `v` with `band`.
+    pub fn scatter(&self, band: &[f64], v: &mut VectorField) {
+        let (i, p) = (self.interface, self.plane);
+        v.x.plane_mut(i).copy_from_slice(&band[..p]);
+        v.y.plane_mut(i - 1).copy_from_slice(&band[p..2 * p]);
+        v.y.plane_mut(i).copy_from_slice(&band[2 * p..3 * p]);
+        v.z.plane_mut(i - 1).copy_from_slice(&band[3 * p..4 * p]);
+        v.z.plane_mut(i).copy_from_slice(&band[4 * p..]);
+    }
+
+    /// `band += alpha * G phi` on the band (face gradient of a cell-centred scalar).
+    pub fn add_gradient(&self, alpha: f64, phi: &Field<Center>, band: &mut [f64]) {
+        let (i, p, ny, nz) = (self.interface, self.plane, self.ny, self.nz);
+        let (below, above) = (phi.plane(i - 1), phi.plane(i));
+        let ic = alpha * self.inverse_spacing[0];
+        band[..p]
+            .iter_mut()
+            .zip(above.iter().zip(below))
+            .for_each(|(b, (a, c))| *b += ic * (a - c));
+        let (ay, az) = (alpha / self.dy, alpha / self.dz);
+        for (slot, src) in [(1, below), (2, above)] {
+            for j in 0..ny {
+                let jm = if j == 0 { ny - 1 } else { j - 1 };
+                for k in 0..nz {
+                    let km = if k == 0 { nz - 1 } else { k - 1 };
+                    let n = j * nz + k;
+                    band[slot * p + n] += ay * (src[n] - src[jm * nz + k]);
+                    band[(slot + 2) * p + n] += az * (src[n] - src[j * nz + km]);
+                }
+            }
+        }
+    }
+
+    /// `out = alpha * T' u` for a band vector `u`.
+    pub fn apply(&self, alpha: f64, u: &[f64], out: &mut [f64]) {
+        let (p, ny, nz) = (self.plane, self.ny, self.nz);
+        let (idy, idz) = (1.0 / self.dy, 1.0 / self.dz);
+        let [ic, i1, i2] = self.inverse_spacing;
+        let [e1, e2] = self.excess;
+        let (ux, uy1, uy2, uz1, uz2) = (
+            &u[..p],
+            &u[p..2 * p],
+            &u[2 * p..3 * p],
+            &u[3 * p..4 * p],
+            &u[4 * p..],
+        );
+        let (cx2, cx1) = (alpha * ic * e2, alpha * ic * e1);
+        let (cy1, cy2) = (alpha * e1 * i1, -alpha * e2 * i2);
+        for j in 0..ny {
+            let jp = if j + 1 == ny { 0 } else { j + 1 };
+            let jm = if j == 0 { ny - 1 } else { j - 1 };
+            for k in 0..nz {
+                let kp = if k + 1 == nz { 0 } else { k + 1 };
+                let km = if k == 0 { nz - 1 } else { k - 1 };
+                let n = j * nz + k;
+                // Tangential divergence of the cells on either side (cell-centred).
+                let div = |vy: &[f64], vz: &[f64]| {
+                    (vy[jp * nz + k] - vy[n]) * idy + (vz[j * nz + kp] - vz[n]) * idz
+                };
+                out[n] = cx2 * div(uy2, uz2) - cx1 * div(uy1, uz1);
+                // Tangential derivatives of v_x on the interface face, at the y- and z-faces.
+                let dyx = (ux[n] - ux[jm * nz + k]) * idy;
+                let dzx = (ux[n] - ux[j * nz + km]) * idz;
+                out[p + n] = cy1 * dyx;
+                out[2 * p + n] = cy2 * dyx;
+                out[3 * p + n] = cy1 * dzx;
+                out[4 * p + n] = cy2 * dzx;
+            }
+        }
     }
 }

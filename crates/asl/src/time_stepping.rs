@@ -7,23 +7,49 @@
 //!    $\vec v^{n+1/2} = \tfrac32\vec v^n - \tfrac12\vec v^{n-1}$; the momentum source is
 //!    $\nabla\cdot\tau^{n+1/2} = \tfrac12(\nabla\cdot\tau^n + \nabla\cdot\tau^{n+1})$ (the first
 //!    term kept from the previous step);
-//! 4. Crank-Nicolson for the gauge velocity,
-//!    $\rho(\vec a^{n+1}-\vec a^n)/\Delta t + \rho\,[\tfrac32 N^n - \tfrac12 N^{n-1}]
-//!    = \tfrac12 L_\mu(\vec a^n + \vec a^{n+1}) + \nabla\cdot\tau^{n+1/2} + \vec f$,
-//!    with $N = (\vec v\cdot\nabla)\vec v$ in the mucus and the tangential wall value
+//! 4. Crank-Nicolson for the gauge velocity with the full viscous stress
+//!    $\nabla\cdot(\mu(\nabla\vec v + \nabla\vec v^T))$ (eq. 15 with the viscosity jump),
+//!    $\rho(\vec a^{n+1}-\vec a^n)/\Delta t + \rho\,[\tfrac32 N^n - \tfrac12 N^{n-1}] =
+//!    \tfrac12 L(\vec a^n + \vec a^{n+1}) +
+//!    \tfrac12 T'[(2\vec v - \vec a)^n + (2\vec v - \vec a)^{n+1}] +
+//!    \nabla\cdot\tau^{n+1/2} + \vec f$,
+//!    with $L$ the per-component operator $\nabla\cdot(\mu\nabla\,\cdot)$, $T'$ the interface
+//!    operator of [`crate::stokes::InterfaceCoupling`], $\vec v = \vec a + \nabla_h\phi$,
+//!    $N = (\vec v\cdot\nabla)\vec v$ in the mucus and the tangential wall value
 //!    $\vec a_T^{n+1} = \vec V_T - (2\partial_T\phi^n - \partial_T\phi^{n-1})$ (eq. 15);
 //! 5. $\nabla_h^2\phi^{n+1} = -\nabla_h\cdot\vec a^{n+1}$ by the FFT solver,
 //!    $\vec v^{n+1} = \vec a^{n+1} + \nabla_h\phi^{n+1}$ (eq. 13);
 //! 6. pressure $p^{n+1/2} = -\rho(\phi^{n+1}-\phi^n)/\Delta t + \mu\nabla_h^2\phi^{n+1/2}$;
 //! 7. NaN checks.
-
+//!
+//! **Why step 4 is the full stress.** The discrete stress divergence is
+//! $V = L + T' + G(\mu D\,\cdot)$, and $D\vec v = 0$, so the momentum equation for $\vec v$ is
+//! $\rho\,\delta_t\vec v = -Gp + \tfrac12 (L + T')(\vec v^n + \vec v^{n+1}) + \dots$. With
+//! $\vec v = \vec a + G\phi$ and the commutator $(L + T')G\phi - G(\mu\nabla_h^2\phi) = 2T'G\phi$
+//! (the gauge commutator of the viscosity jump, exact on the MAC grid), everything that is not a
+//! gradient stays in the equation for $\vec a$: $T'\vec a + 2T'G\phi = T'(2\vec v - \vec a)$;
+//! the gradient part is the pressure of step 6, unchanged. Where $\mu$ is uniform $T' = 0$ and
+//! the scheme is the paper's.
+//!
+//! **How step 4 is solved.** $T'$ couples the components and, through $\vec v^{n+1}$, the
+//! projection, so the system $(I - hL)\vec a - hT'(2\Pi\vec a - \vec a) = \vec b$
+//! ($h = \Delta t/2\rho$, $\Pi$ the projection of step 5) is solved implicitly by GMRES
+//! ([`crate::krylov`]), right-preconditioned by $P = I - hL$, i.e. by the per-mode
+//! FFT/tridiagonal solves. The unknown is a correction $w$ of the right-hand side on the five
+//! interface planes only, $\vec a = P^{-1}(\vec b + w)$, $(I - B)w = B\vec b$,
+//! $Bq = hT'(2\Pi - I)P^{-1}q$; one application of $B$ costs three tridiagonal solves and one
+//! Poisson solve. $B\vec b$ comes from the plain solve and projection at no extra cost; when it
+//! is below the tolerance (flows without $\partial_y v_x$, $\partial_z v_x$ or tangential
+//! divergence at the interface, such as the flat shear flows) no iteration is done.
+//! Otherwise the step pays the iterations plus one more solve and projection.
 use crate::error::AslError;
 use crate::field::{Field, VectorField};
 use crate::grid::{CartesianGrid, Center};
+use crate::krylov::Gmres;
 use crate::model::{AslModel, AslParameters, BottomBoundary, TopBoundary};
 use crate::operators::{convective_term, divergence, gradient};
 use crate::poisson::{PoissonSolver, XLineOperator};
-use crate::stokes::{TangentialCondition, ViscousOperator};
+use crate::stokes::{InterfaceCoupling, TangentialCondition, ViscousOperator};
 use rayon::prelude::*;
 
 /// Solvers and work arrays of the projection scheme, planned once per grid.
@@ -39,6 +65,21 @@ pub struct ProjectionStepper {
     divergence: Field<Center>,
     new_bottom: [Vec<f64>; 2],
     new_lid: [Vec<f64>; 2],
+    interface: Option<InterfaceSolve>,
+}
+
+/// The interface terms of the full viscous stress and their GMRES work space.
+#[derive(Debug)]
+struct InterfaceSolve {
+    coupling: InterfaceCoupling,
+    gmres: Gmres,
+    /// Band vectors: residual, correction, and two work vectors.
+    residual: Vec<f64>,
+    correction: Vec<f64>,
+    work: Vec<f64>,
+    image: Vec<f64>,
+    /// GMRES iterations of the last step.
+    last_iterations: usize,
 }
 
 impl ProjectionStepper {
@@ -72,6 +113,20 @@ impl ProjectionStepper {
             divergence: Field::zeros(g),
             new_bottom: [vec![0.0; plane], vec![0.0; plane]],
             new_lid: [vec![0.0; plane], vec![0.0; plane]],
+            interface: InterfaceCoupling::new(g, &model.viscosity, p.effective_share()).map(
+                |coupling| {
+                    let n = coupling.band_len();
+                    InterfaceSolve {
+                        coupling,
+                        gmres: Gmres::new(n, p.numerics.interface_max_iterations),
+                        residual: vec![0.0; n],
+                        correction: vec![0.0; n],
+                        work: vec![0.0; n],
+                        image: vec![0.0; n],
+                        last_iterations: 0,
+                    }
+                },
+            ),
         }
     }
 
@@ -79,6 +134,10 @@ impl ProjectionStepper {
     pub fn memory_bytes(&self) -> usize {
         let f = |v: &VectorField| 8 * (v.x.data().len() + v.y.data().len() + v.z.data().len());
         self.poisson.memory_bytes()
+            + self.interface.as_ref().map_or(0, |i| {
+                i.gmres.memory_bytes()
+                    + 8 * (i.residual.len() + i.correction.len() + i.work.len() + i.image.len())
+            })
             + f(&self.rhs)
             + f(&self.convection)
             + f(&self.polymer)
@@ -151,12 +210,32 @@ fn cfl_check(
     Ok(worst.0)
 }
 
+/// Projection (eq. 13): `lap = -D a`, `phi = lap^{-1}(lap)`, `v = a + G phi`.
+fn project(
+    g: &CartesianGrid,
+    poisson: &mut PoissonSolver,
+    a: &VectorField,
+    lap: &mut Field<Center>,
+    phi: &mut Field<Center>,
+    v: &mut VectorField,
+) {
+    divergence(g, a, lap);
+    lap.data_mut().par_iter_mut().for_each(|d| *d = -*d);
+    poisson.solve(lap, phi);
+    gradient(g, phi, v);
+    v.axpy(1.0, a);
+}
+
 /// `out = a + h * out + c * (source)`, the explicit half of Crank-Nicolson, for one component.
 fn combine(out: &mut [f64], a: &[f64], h: f64, extra: impl Fn(usize) -> f64 + Sync) {
     out.par_iter_mut()
         .zip(a.par_iter())
         .enumerate()
         .for_each(|(n, (o, a))| *o = a + h * *o + extra(n));
+}
+
+fn norm2(a: &[f64]) -> f64 {
+    a.iter().map(|v| v * v).sum::<f64>().sqrt()
 }
 
 /// A model together with its stepper: the object a caller drives.
@@ -193,6 +272,14 @@ impl Simulation {
     /// Courant number of the last step.
     pub fn last_courant(&self) -> f64 {
         self.last_courant
+    }
+    /// GMRES iterations of the interface viscous-stress solve in the last step (zero when the
+    /// first residual was already below tolerance or the model has no viscosity jump).
+    pub fn last_interface_iterations(&self) -> usize {
+        self.stepper
+            .interface
+            .as_ref()
+            .map_or(0, |i| i.last_iterations)
     }
     /// Bytes of all arrays (state, stress, solver work space).
     pub fn memory_bytes(&self) -> usize {
@@ -393,22 +480,113 @@ impl Simulation {
             }
         }
 
-        // Implicit solves for a^{n+1}.
-        let (_, cn_x, cn_t) = s.crank_nicolson.as_ref().expect("set above");
-        let spectral = s.poisson.spectral_mut();
-        spectral.solve(cn_x, &s.rhs.x, &mut m.gauge.x);
-        spectral.solve(cn_t, &s.rhs.y, &mut m.gauge.y);
-        spectral.solve(cn_t, &s.rhs.z, &mut m.gauge.z);
+        // Explicit half of the interface terms: h T'(a^n + 2 G phi^n) = h T'(2 v^n - a^n).
+        if let Some(ifc) = s.interface.as_mut() {
+            ifc.coupling.gather(&m.velocity, &mut ifc.work);
+            ifc.coupling.gather(&m.gauge, &mut ifc.image);
+            ifc.work
+                .iter_mut()
+                .zip(&ifc.image)
+                .for_each(|(w, a)| *w = 2.0 * *w - a);
+            ifc.coupling.apply(h, &ifc.work, &mut ifc.image);
+            ifc.coupling.scatter_add(1.0, &ifc.image, &mut s.rhs);
+        }
 
-        // Projection: lap phi^{n+1} = -div a^{n+1}; v^{n+1} = a^{n+1} + grad phi^{n+1}.
-        divergence(g, &m.gauge, &mut s.divergence);
-        s.divergence
-            .data_mut()
-            .par_iter_mut()
-            .for_each(|d| *d = -*d);
-        s.poisson.solve(&s.divergence, &mut m.phi_old);
-        gradient(g, &m.phi_old, &mut m.velocity_old);
-        m.velocity_old.axpy(1.0, &m.gauge);
+        // Implicit solves for a^{n+1} with P = I - h L (per component, FFT + tridiagonal), then
+        // the projection: lap phi^{n+1} = -div a^{n+1}; v^{n+1} = a^{n+1} + grad phi^{n+1}.
+        let (_, cn_x, cn_t) = s.crank_nicolson.as_ref().expect("set above");
+        let solve_p = |poisson: &mut PoissonSolver, rhs: &VectorField, out: &mut VectorField| {
+            let spectral = poisson.spectral_mut();
+            spectral.solve(cn_x, &rhs.x, &mut out.x);
+            spectral.solve(cn_t, &rhs.y, &mut out.y);
+            spectral.solve(cn_t, &rhs.z, &mut out.z);
+        };
+        solve_p(&mut s.poisson, &s.rhs, &mut m.gauge);
+        project(
+            g,
+            &mut s.poisson,
+            &m.gauge,
+            &mut s.divergence,
+            &mut m.phi_old,
+            &mut m.velocity_old,
+        );
+
+        // Implicit half of the interface terms: the system is
+        // (I - h L) a - h T'(2 v(a) - a) = b with v(a) = a + G phi(a) the projected velocity.
+        // With a = P^{-1}(b + w) for a band vector w, w solves (I - B) w = B b,
+        // B q = h T'(2 v(P^{-1} q) - P^{-1} q), by GMRES; B b is evaluated on the first solve.
+        if let Some(ifc) = s.interface.as_mut() {
+            let InterfaceSolve {
+                coupling,
+                gmres,
+                residual,
+                correction,
+                work,
+                image,
+                last_iterations,
+            } = ifc;
+            coupling.gather(&s.rhs, image);
+            let b_norm = norm2(image);
+            coupling.gather(&m.velocity_old, work);
+            coupling.gather(&m.gauge, image);
+            work.iter_mut()
+                .zip(image.iter())
+                .for_each(|(w, a)| *w = 2.0 * *w - a);
+            let scale = b_norm + h * coupling.norm_bound() * norm2(work);
+            coupling.apply(h, work, residual);
+            let tolerance = p.numerics.interface_tolerance * scale;
+            *last_iterations = 0;
+            if norm2(residual) > tolerance {
+                // Work fields: the band right-hand side lives in velocity_old (zero elsewhere),
+                // P^{-1} of it in gauge; both are recomputed below.
+                m.velocity_old.fill(0.0);
+                let outcome = gmres.solve(
+                    |q, out| {
+                        coupling.scatter(q, &mut m.velocity_old);
+                        solve_p(&mut s.poisson, &m.velocity_old, &mut m.gauge);
+                        divergence(g, &m.gauge, &mut s.divergence);
+                        s.divergence
+                            .data_mut()
+                            .par_iter_mut()
+                            .for_each(|d| *d = -*d);
+                        s.poisson.solve(&s.divergence, &mut m.phi_old);
+                        coupling.gather(&m.gauge, image);
+                        image.iter_mut().for_each(|v| *v = -*v);
+                        coupling.add_gradient(2.0, &m.phi_old, image);
+                        // image = 2 G psi - z; 2 v - z = z + 2 G psi = image + 2 z.
+                        coupling.gather(&m.gauge, out);
+                        image
+                            .iter_mut()
+                            .zip(out.iter())
+                            .for_each(|(i, z)| *i += 2.0 * z);
+                        coupling.apply(h, image, out);
+                        out.iter_mut().zip(q).for_each(|(o, q)| *o = q - *o);
+                    },
+                    residual,
+                    correction,
+                    tolerance,
+                );
+                *last_iterations = outcome.iterations;
+                if !outcome.converged {
+                    return Err(AslError::NotConverged {
+                        time: t1,
+                        solver: "interface viscous-stress GMRES",
+                        iterations: outcome.iterations,
+                        residual: outcome.residual / scale,
+                    });
+                }
+                coupling.scatter_add(1.0, correction, &mut s.rhs);
+                solve_p(&mut s.poisson, &s.rhs, &mut m.gauge);
+                project(
+                    g,
+                    &mut s.poisson,
+                    &m.gauge,
+                    &mut s.divergence,
+                    &mut m.phi_old,
+                    &mut m.velocity_old,
+                );
+            }
+        }
 
         // Pressure at t^{n+1/2}.
         {

@@ -120,7 +120,9 @@ fn fmax(a: f64, b: f64) -> f64 {
 
 /// Closure of the stress at the PCL/mucus interface (Section 4.2): the extra stress carries the
 /// share `share` of the tangential traction, $\tau\cdot\mathbf t = \theta\,\sigma_1\cdot\mathbf t$, and no
-/// normal stress, $\tau_{xx} = 0$.
+/// normal stress, $\tau_{xx} = 0$. The traction is the full one,
+/// $\sigma_1\cdot\mathbf t = \mu_1(\partial_x v_t + \partial_t v_x)
+/// = (\Delta v_t + h_c\,\partial_t v_x)/(R_1 + R_2)$ with the two resistances below.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InterfaceClosure {
     /// Polymer share $\theta$ of the tangential traction (paper: 1/2).
@@ -654,20 +656,29 @@ impl ViscoelasticStress {
             (Some(_), 0) => self.ghost.fill(0.0),
             (Some(ic), 1 | 2) => {
                 let (p, m) = (self.offset - 1, self.offset);
+                let hc = grid.dx_centres(m);
                 for j in 0..ny {
+                    let (jm, jp) = ((j + ny - 1) % ny, (j + 1) % ny);
                     for k in 0..nz {
-                        let (up, um) = if c == 1 {
+                        let (km, kp) = ((k + nz - 1) % nz, (k + 1) % nz);
+                        // Tangential velocities of the two cells next to the interface and the
+                        // tangential derivative of v_x on the interface face (cell-centred).
+                        let (up, um, dvx) = if c == 1 {
                             (
-                                0.5 * (v.y.get(p, j, k) + v.y.get(p, (j + 1) % ny, k)),
-                                0.5 * (v.y.get(m, j, k) + v.y.get(m, (j + 1) % ny, k)),
+                                0.5 * (v.y.get(p, j, k) + v.y.get(p, jp, k)),
+                                0.5 * (v.y.get(m, j, k) + v.y.get(m, jp, k)),
+                                (v.x.get(m, jp, k) - v.x.get(m, jm, k)) / (2.0 * grid.dy()),
                             )
                         } else {
                             (
-                                0.5 * (v.z.get(p, j, k) + v.z.get(p, j, (k + 1) % nz)),
-                                0.5 * (v.z.get(m, j, k) + v.z.get(m, j, (k + 1) % nz)),
+                                0.5 * (v.z.get(p, j, k) + v.z.get(p, j, kp)),
+                                0.5 * (v.z.get(m, j, k) + v.z.get(m, j, kp)),
+                                (v.x.get(m, j, kp) - v.x.get(m, j, km)) / (2.0 * grid.dz()),
                             )
                         };
-                        let traction = (um - up) / (ic.resistance_pcl + ic.resistance_mucus);
+                        // Full PCL traction mu_1 (dv_t/dx + dv_x/dt) of the series resistances.
+                        let traction =
+                            (um - up + hc * dvx) / (ic.resistance_pcl + ic.resistance_mucus);
                         self.ghost[j * nz + k] = ic.share * traction;
                     }
                 }
