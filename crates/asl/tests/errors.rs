@@ -117,3 +117,37 @@ fn unknown_configuration_keys_are_rejected() {
     let back: AslParameters = serde_json::from_value(serde_json::to_value(&p).unwrap()).unwrap();
     assert_eq!(back, p);
 }
+
+#[test]
+fn unconverged_interface_solve_is_reported() {
+    // A cell moving across the interface excites every Fourier mode of the interface coupling;
+    // one GMRES iteration cannot reach the default tolerance.
+    let mut p = AslParameters::paper(STILL);
+    p.grid = GridParameters {
+        pcl_cells: 4,
+        mucus_cells: 8,
+        ny: 16,
+        nz: 8,
+        length_y: 4e-6,
+        length_z: 2e-6,
+        ..GridParameters::default()
+    };
+    p.numerics.interface_max_iterations = 1;
+    let mut sim = Simulation::new(p).unwrap();
+    let g = sim.model().grid().clone();
+    sim.model_mut()
+        .set_imposed_velocities(ImposedVelocity::cell(&g, [3, 5, 2], [1e-6, 1e-6, 0.0]).to_vec());
+    match sim.step(1e-4) {
+        Err(AslError::NotConverged {
+            iterations,
+            residual,
+            time,
+            ..
+        }) => {
+            assert_eq!(iterations, 1);
+            assert!(residual > 1e-8, "relative residual {residual:e}");
+            assert_eq!(time, 1e-4);
+        }
+        other => panic!("expected NotConverged, got {other:?}"),
+    }
+}

@@ -284,3 +284,95 @@ fn flow_through_the_interface_matches_closed_form_at_second_order() {
     }
     assert!(p[1] > 1.85 && pt[1] > 1.85, "orders {p:?}, {pt:?}");
 }
+
+/// Volume-weighted kinetic energy per unit density, $\tfrac12\sum |v|^2 \Delta V$ \[m^5/s^2\].
+fn energy(sim: &Simulation) -> f64 {
+    let g = sim.model().grid();
+    let v = sim.model().velocity();
+    let (ny, nz) = (g.ny(), g.nz());
+    let area = g.dy() * g.dz();
+    let mut e = 0.0;
+    for i in 0..g.nx() {
+        for j in 0..ny {
+            for k in 0..nz {
+                e += (v.y.get(i, j, k).powi(2) + v.z.get(i, j, k).powi(2)) * g.dx(i) * area;
+                if i > 0 {
+                    e += v.x.get(i, j, k).powi(2) * g.dx_centres(i) * area;
+                }
+            }
+        }
+    }
+    0.5 * e
+}
+
+#[test]
+fn energy_decays_at_the_paper_time_step_with_flow_through_the_interface() {
+    // Paper viscosities and cell size (0.25 um), Newtonian mucus, closed box (no-slip wall and
+    // resting lid). dt = 1e-4 s is 1.6e5 times the explicit viscous limit rho h^2 / mu_s that
+    // made the explicit treatment of the interface terms blow up.
+    let mut p = AslParameters::paper(TopBoundary::Lid {
+        velocity: [0.0, 0.0],
+    });
+    p.maxwell = None;
+    p.mucus_convection = false;
+    p.grid = GridParameters {
+        pcl_thickness: 2e-6,
+        mucus_thickness: 4e-6,
+        pcl_cells: 8,
+        mucus_cells: 16,
+        ny: 16,
+        nz: 8,
+        length_y: 4e-6,
+        length_z: 2e-6,
+    };
+    let mut sim = Simulation::new(p).unwrap();
+    let g = sim.model().grid().clone();
+    let (depth, ly, lz) = (g.depth(), g.length_y(), g.length_z());
+    let tau = 2.0 * std::f64::consts::PI;
+    let mut v = VectorField::zeros(&g);
+    // A 3D field crossing the interface (the first step projects it).
+    v.x.fill_with(|i, j, k| {
+        let [x, y, z] = g.position::<XFace>(i, j, k);
+        1e-6 * (std::f64::consts::PI * x / depth).sin()
+            * (tau * y / ly).cos()
+            * (tau * z / lz + 0.3).cos()
+    });
+    v.y.fill_with(|i, j, k| {
+        let [x, y, z] = g.position::<YFace>(i, j, k);
+        1e-6 * (tau * x / depth).sin() * (tau * y / ly + 0.7).sin() * (tau * z / lz).cos()
+    });
+    sim.model_mut().set_velocity(&v);
+    let dt = 1e-4;
+    sim.step(dt).unwrap();
+    let e1 = energy(&sim);
+    let mut energies = Vec::new();
+    let mut iterations = Vec::new();
+    for _ in 0..30 {
+        sim.step(dt).unwrap();
+        iterations.push(sim.last_interface_iterations());
+        energies.push(energy(&sim));
+    }
+    println!("energy {e1:e} then {energies:?}, GMRES iterations {iterations:?}");
+    // Bounded through the start-up of the eq. 15 extrapolations (steps 2 and 4 gain 2 % and
+    // 0.4 %, as with the previous scheme), then monotone. Crank-Nicolson damps the modes with
+    // dt * rate >> 1 only weakly, hence the slow decay.
+    let peak = energies.iter().copied().fold(0.0, f64::max);
+    assert!(peak < 1.03 * e1, "energy grew: {e1:e} -> {peak:e}");
+    for w in energies[4..].windows(2) {
+        assert!(
+            w[1] <= w[0] * (1.0 + 1e-12),
+            "energy grew: {:e} -> {:e}",
+            w[0],
+            w[1]
+        );
+    }
+    assert!(
+        energies[29] < 0.99 * e1,
+        "energy {e1:e} -> {:e}",
+        energies[29]
+    );
+    assert!(
+        iterations.iter().all(|&n| n > 0),
+        "interface coupling not exercised"
+    );
+}
