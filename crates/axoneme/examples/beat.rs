@@ -2,7 +2,10 @@
 //! travelling dynein wave: wall time and Newton work of the implicit BDF2 integrator, and the
 //! step count of the paper's explicit RK2(3) on a short window, extrapolated to a beat.
 //!
-//! `cargo run --release -p metachron-axoneme --example beat -- [steps_per_beat] [beats]`
+//! `cargo run --release -p metachron-axoneme --example beat -- [steps_per_beat] [beats] [newton]`
+//! with `newton` = `full` (default: a fresh Jacobian every iteration) or `modified` (the
+//! factorised Jacobian is kept while it contracts the corrections).
+//! Set `RAYON_NUM_THREADS=1` to time one core.
 
 use metachron_axoneme::{
     Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters, Rk23,
@@ -16,6 +19,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let steps: usize = args.next().map(|a| a.parse()).transpose()?.unwrap_or(200);
     let beats: f64 = args.next().map(|a| a.parse()).transpose()?.unwrap_or(1.0);
+    let reuse = match args.next().as_deref() {
+        None | Some("full") => false,
+        Some("modified") => true,
+        Some(other) => return Err(format!("newton must be modified or full, not {other}").into()),
+    };
     let config = AxonemeConfig::paper();
     let mut ax = Axoneme::new(&config)?;
     // Resistive force theory drag per unit length, ζ = 4πμ/(ln(2L/a) + 1/2), μ = 1e-3 Pa s
@@ -56,7 +64,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let period = 1.0 / f_beat;
     let total = (steps as f64 * beats).round() as usize;
     let dt = period / steps as f64;
-    let mut bdf = Bdf2::new(NewtonParameters::default())?;
+    let mut bdf = Bdf2::new(NewtonParameters::default())?.with_tangent_reuse(reuse);
     let start = Instant::now();
     let (mut its, mut facts) = (0, 0);
     let mut max_tip: f64 = 0.0;
@@ -68,7 +76,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let wall = start.elapsed().as_secs_f64();
     println!(
-        "BDF2: {total} steps ({steps} per beat), {its} Newton iterations, {facts} factorisations, {wall:.2} s wall = {:.2} s per beat; max |tip y| = {:.3e} m",
+        "BDF2 ({} Newton): {total} steps ({steps} per beat), {its} Newton iterations, {facts} factorisations, {wall:.2} s wall = {:.2} s per beat; max |tip y| = {:.3e} m",
+        if reuse { "modified" } else { "full" },
         wall / beats,
         max_tip
     );

@@ -99,13 +99,19 @@ impl BlockLayout {
         self.offsets[b + 1] - self.offsets[b]
     }
 
-    /// Factorise the matrix given by `values` in assembly order; `storage` is scratch.
-    pub(crate) fn factorise(&self, values: &[f64], storage: &mut Vec<f64>) -> BlockFactor {
+    /// Start assembling into `storage` (zeroed): push the values in assembly order.
+    pub(crate) fn scatter<'a>(&'a self, storage: &'a mut Vec<f64>) -> BlockScatter<'a> {
         storage.clear();
         storage.resize(self.storage_len, 0.0);
-        for (v, slot) in values.iter().zip(&self.map) {
-            storage[*slot as usize] += v;
+        BlockScatter {
+            map: &self.map,
+            storage,
+            next: 0,
         }
+    }
+
+    /// Factorise the matrix assembled into `storage` by [`BlockLayout::scatter`].
+    pub(crate) fn factorise(&self, storage: &[f64]) -> BlockFactor {
         let nb = self.blocks();
         let block = |start: usize, rows: usize, cols: usize| -> MatRef<'_, f64> {
             MatRef::from_column_major_slice(&storage[start..start + rows * cols], rows, cols)
@@ -177,6 +183,29 @@ impl BlockLayout {
     }
 }
 
+/// Assembly into the dense blocks: the k-th pushed value is added to its slot.
+pub(crate) struct BlockScatter<'a> {
+    map: &'a [u32],
+    storage: &'a mut [f64],
+    next: usize,
+}
+
+impl BlockScatter<'_> {
+    /// Add the next value of the assembly order.
+    #[inline]
+    pub(crate) fn push(&mut self, v: f64) {
+        self.storage[self.map[self.next] as usize] += v;
+        self.next += 1;
+    }
+
+    /// Add values in assembly order.
+    pub(crate) fn extend(&mut self, values: &[f64]) {
+        for v in values {
+            self.push(*v);
+        }
+    }
+}
+
 /// A block-tridiagonal factorisation: LU of each Schur complement `S_b`, the blocks
 /// `X_b = S_b^{-1} U_b` and the sub-diagonal blocks `L_b`.
 #[derive(Debug)]
@@ -221,7 +250,9 @@ mod tests {
             }
         }
         let layout = BlockLayout::new(offsets.clone(), &entries).unwrap();
-        let factor = layout.factorise(&values, &mut Vec::new());
+        let mut storage = Vec::new();
+        layout.scatter(&mut storage).extend(&values);
+        let factor = layout.factorise(&storage);
         let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
         let mut x = b.clone();
         layout.solve(&factor, &mut x);

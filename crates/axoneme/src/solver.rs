@@ -266,6 +266,8 @@ pub struct Bdf2 {
     newton: NewtonParameters,
     history: Option<Bdf2History>,
     reuse_tangent: bool,
+    /// Assembly buffers kept between steps (no reallocation of the ~10⁶ tangent entries).
+    scratch: Assembly,
 }
 
 /// The BDF2 history (internal units): the last step size, the last increment `Δ_n` and the
@@ -286,13 +288,18 @@ impl Bdf2 {
         Ok(Bdf2 {
             newton,
             history: None,
-            reuse_tangent: true,
+            reuse_tangent: false,
+            scratch: Assembly::default(),
         })
     }
 
     /// Whether the factorised Jacobian is kept across iterations and steps (modified Newton,
-    /// default `true`). It is rebuilt when the step size changes, when an iteration contracts
-    /// the correction by less than a factor 4, or when a step fails with it.
+    /// default `false`). It is rebuilt when the step size changes, when an iteration contracts
+    /// the correction by less than a factor 4, or when a step fails with it. With the
+    /// block-tridiagonal factorisation of the axoneme (about 6 ms, less than one tangent
+    /// assembly) full Newton is the faster choice: on the beat of the `beat` example it needs
+    /// 3.3 iterations per step against 8 modified iterations with 3 refreshes. Full Newton
+    /// also makes a step a function of the state and history alone (exact FMU restores).
     pub fn with_tangent_reuse(mut self, reuse: bool) -> Self {
         self.reuse_tangent = reuse;
         self
@@ -386,7 +393,7 @@ impl Bdf2 {
         // Predictor: constant velocity.
         let pred: Vec<f64> = v_n.iter().map(|v| v * h).collect();
         structure.apply_increment(&pred);
-        let mut asm = Assembly::default();
+        let mut asm = std::mem::take(&mut self.scratch);
         let mut report = SolveReport {
             iterations: 0,
             factorisations: 0,
@@ -474,6 +481,7 @@ impl Bdf2 {
             }
             previous = Some(size);
         }
+        self.scratch = asm;
         if !converged {
             structure.restore(&base);
             structure.scatter_velocity(&v_n);

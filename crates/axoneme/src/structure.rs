@@ -5,7 +5,7 @@
 //! or *point* nodes (membrane and central-sheath nodes: position, 3 DOFs). The public API is SI;
 //! internally everything is stored in the units of [`crate::units`].
 
-use crate::block::{BlockFactor, BlockLayout};
+use crate::block::{BlockFactor, BlockLayout, BlockScatter};
 use crate::element::beam::Beam;
 use crate::element::dynein::DyneinPair;
 use crate::element::planar_beam::PlanarBeam;
@@ -104,6 +104,22 @@ struct SparseSystem {
     block_storage: Vec<f64>,
     /// Last numeric factorisation and the (mass, resistance) coefficients it was built with.
     factor: Option<(Factor, f64, f64)>,
+}
+
+/// Where `assemble` puts the tangent entries (in pattern order).
+enum TangentSink<'a> {
+    Values(&'a mut Vec<f64>),
+    Blocks(BlockScatter<'a>),
+}
+
+impl TangentSink<'_> {
+    #[inline]
+    fn push(&mut self, v: f64) {
+        match self {
+            TangentSink::Values(values) => values.push(v),
+            TangentSink::Blocks(blocks) => blocks.push(v),
+        }
+    }
 }
 
 /// A kept factorisation of the tangent.
@@ -720,9 +736,22 @@ impl Structure {
         out.external.clear();
         out.external.resize(n, 0.0);
         out.values.clear();
+        // with a block layout the tangent goes straight into the dense blocks
+        let mut storage = match self.sparse.as_mut() {
+            Some(sys) if tangent && sys.blocks.is_some() => {
+                Some(std::mem::take(&mut sys.block_storage))
+            }
+            _ => None,
+        };
+        let mut sink = match (
+            &mut storage,
+            self.sparse.as_ref().and_then(|s| s.blocks.as_ref()),
+        ) {
+            (Some(storage), Some(layout)) => TangentSink::Blocks(layout.scatter(storage)),
+            _ => TangentSink::Values(&mut out.values),
+        };
         {
             let internal = &mut out.internal;
-            let values = &mut out.values;
             self.for_each_element(t, tangent, |slots, f, k| {
                 for (a, ga) in slots.iter().enumerate() {
                     if let Some(ga) = ga {
@@ -735,7 +764,7 @@ impl Structure {
                         if ga.is_some() {
                             for (b, gb) in slots.iter().enumerate() {
                                 if gb.is_some() {
-                                    values.push(k[a + n * b]);
+                                    sink.push(k[a + n * b]);
                                 }
                             }
                         }
@@ -773,11 +802,14 @@ impl Structure {
                             } else if r == c {
                                 v += c_mass * self.inertia[node];
                             }
-                            out.values.push(v);
+                            sink.push(v);
                         }
                     }
                 }
             }
+        }
+        if let (Some(storage), Some(sys)) = (storage, self.sparse.as_mut()) {
+            sys.block_storage = storage;
         }
         Ok(())
     }
@@ -803,7 +835,11 @@ impl Structure {
         let singular = |e: String| AxonemeError::SingularTangent { time, reason: e };
         sys.factor = None;
         if let Some(layout) = &sys.blocks {
-            let f = layout.factorise(values, &mut sys.block_storage);
+            // an empty `values`: `assemble` has put the tangent into the blocks already
+            if !values.is_empty() {
+                layout.scatter(&mut sys.block_storage).extend(values);
+            }
+            let f = layout.factorise(&sys.block_storage);
 
             sys.factor = Some((Factor::Blocks(f), coeffs.0, coeffs.1));
             return Ok(());

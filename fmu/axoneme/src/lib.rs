@@ -121,7 +121,8 @@ impl Cilium {
         let mut axoneme = Axoneme::new(&c.axoneme)?;
         axoneme.set_dynein(&c.dynein)?;
         axoneme.set_phase(phi)?;
-        let bdf2 = Bdf2::new(c.integration.newton)?.with_tangent_reuse(false);
+        // full Newton (the default): a step depends on the state and history only
+        let bdf2 = Bdf2::new(c.integration.newton)?;
         let mut cilium = Cilium {
             axoneme,
             bdf2,
