@@ -1,0 +1,65 @@
+//! Wall time per beat of a row of axonemes through the FMU model (no C ABI), each cilium in a
+//! resistive-force drag (`R = ζ Δs I` per node, ζ = 4πμ/(ln(2L/a) + 1/2), μ = 1e-3 Pa s,
+//! held as the fluid FMU would set it), cilia stepped in parallel by rayon.
+//!
+//! `RAYON_NUM_THREADS=2 cargo run --release -p axoneme-fmu --example row_beat -- [resources] [steps_per_beat] [steps]`
+//! (defaults: `fmu/axoneme/resources/row8`, 50, 10).
+
+use axoneme_fmu::AxonemeFmu;
+use metachron_fmi::{Causality, FmuModel, Logger, Resources};
+use std::path::PathBuf;
+use std::time::Instant;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let dir = args
+        .next()
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources/row8"));
+    let per_beat: usize = args.next().map(|a| a.parse()).transpose()?.unwrap_or(50);
+    let steps: usize = args.next().map(|a| a.parse()).transpose()?.unwrap_or(10);
+    let config =
+        AxonemeFmu::load_config(&Resources::new(Some(dir))).map_err(|e| format!("{e:?}"))?;
+    let logger = Logger::silent();
+    let variables = AxonemeFmu::variables(&config);
+    let mut model = AxonemeFmu::instantiate(&config, &logger).map_err(|e| format!("{e:?}"))?;
+    let (l, a): (f64, f64) = (7.0e-6, 112.5e-9);
+    let zeta = 4.0 * std::f64::consts::PI * 1e-3 / ((2.0 * l / a).ln() + 0.5);
+    let ds = l / 20.0;
+    for (vr, v) in variables.iter().enumerate() {
+        let diagonal = [",1,1]", ",2,2]", ",3,3]"]
+            .iter()
+            .any(|d| v.name.ends_with(d));
+        if v.causality == Causality::Input && v.name.contains(".R[") && diagonal {
+            let tip = v.name.contains(".R[21,");
+            model
+                .set_real(vr as u32, zeta * if tip { 0.5 * ds } else { ds })
+                .map_err(|e| format!("{e:?}"))?;
+        }
+    }
+    let start = Instant::now();
+    model.setup_experiment(0.0, None, None);
+    model
+        .exit_initialization(&logger)
+        .map_err(|e| format!("{e:?}"))?;
+    println!(
+        "{} cilia, initial equilibria: {:.2} s",
+        config.row.count,
+        start.elapsed().as_secs_f64()
+    );
+    let period = 2.0 * std::f64::consts::PI / config.dynein.angular_frequency;
+    let h = period / per_beat as f64;
+    let start = Instant::now();
+    for k in 0..steps {
+        model
+            .do_step(k as f64 * h, h, &logger)
+            .map_err(|e| format!("{e:?}"))?;
+    }
+    let wall = start.elapsed().as_secs_f64();
+    println!(
+        "{steps} steps ({per_beat} per beat) on {} threads: {wall:.2} s, {:.2} s per beat for the row",
+        rayon::current_num_threads(),
+        wall * per_beat as f64 / steps as f64
+    );
+    Ok(())
+}
