@@ -1,5 +1,5 @@
 //! Kernels and whole steps of the full axoneme (n_B = 20: 220 beams, ~2400 DOFs): one tangent
-//! assembly + sparse LU solve (one Newton iteration), and one implicit BDF2 step in a
+//! assembly + block-tridiagonal LU solve (one Newton iteration), and one implicit BDF2 step in a
 //! resistive fluid with a travelling dynein wave.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -43,7 +43,7 @@ fn bench(c: &mut Criterion) {
     let loads = rft_loads(&ax);
     ax.set_centreline_loads(&loads).unwrap();
     ax.set_dynein(&beating(&ax)).unwrap();
-    // one Newton iteration (tangent assembly + sparse LU + update) of the static problem
+    // one Newton iteration (tangent assembly + block LU + update) of the static problem
     c.bench_function("axoneme n_B=20: one Newton iteration", |b| {
         b.iter(|| black_box(ax.structure_mut().newton_iteration(0.0).unwrap()))
     });

@@ -51,7 +51,7 @@ pub enum AxonemeError {
         /// Simulation time (s).
         time: f64,
     },
-    /// The sparse LU factorisation of the tangent failed (structurally or numerically singular).
+    /// The factorisation of the tangent failed (structurally or numerically singular).
     #[error("singular tangent matrix ({reason}) at t = {time:e} s")]
     SingularTangent {
         /// Simulation time (s).

@@ -3,8 +3,9 @@
 //! The assembled axoneme mixes 200 pN/nm links, microtubule moments of order pN·µm and node
 //! masses near 1e-19 kg. In SI the diagonal of the tangent spans about 17 decades (N/m
 //! against N·m/rad); in micrometres, piconewtons and milliseconds it spans about 5, which keeps
-//! the sparse LU and the Newton convergence tests well scaled. Every public interface of the
-//! crate takes and returns SI; only the solver internals use these scales.
+//! the LU factorisations and the Newton convergence tests well scaled. Every public interface
+//! of the crate takes and returns SI; only the solver internals and the exact state snapshot
+//! [`crate::AxonemeState`] (a conversion would not round-trip bit for bit) use these scales.
 
 /// Internal unit of length: 1 µm, in metres.
 pub const LENGTH: f64 = 1e-6;
