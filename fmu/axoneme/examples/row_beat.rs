@@ -56,6 +56,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map_err(|e| format!("{e:?}"))?;
     }
     let wall = start.elapsed().as_secs_f64();
+    let copy_start = Instant::now();
+    let copy = model.clone();
+    let copy_wall = copy_start.elapsed().as_secs_f64();
+    drop(copy);
+    println!("state copy (save + restore): {copy_wall:.2} s");
     println!(
         "{steps} steps ({per_beat} per beat) on {} threads: {wall:.2} s, {:.2} s per beat for the row",
         rayon::current_num_threads(),

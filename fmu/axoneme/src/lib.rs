@@ -237,17 +237,25 @@ impl TryFrom<Saved> for AxonemeFmu {
     type Error = String;
     fn try_from(s: Saved) -> Result<Self, String> {
         let config: Config = toml::from_str(&s.config).map_err(|e| e.to_string())?;
-        let mut cilia = Vec::with_capacity(s.states.len());
-        for (((state, history), power), phi) in
-            s.states.iter().zip(s.histories).zip(&s.powers).zip(&s.phis)
-        {
-            let mut c = Cilium::new(&config, *phi).map_err(|e| e.to_string())?;
-            c.axoneme.set_state(state).map_err(|e| e.to_string())?;
-            c.bdf2.set_history(history);
-            c.power = *power;
-            c.refresh_outputs();
-            cilia.push(c);
-        }
+        let saved: Vec<_> = s
+            .states
+            .iter()
+            .zip(s.histories)
+            .zip(&s.powers)
+            .zip(&s.phis)
+            .collect();
+        // the axonemes are rebuilt in parallel (each is a few 100 ms of set-up)
+        let cilia = saved
+            .into_par_iter()
+            .map(|(((state, history), power), phi)| {
+                let mut c = Cilium::new(&config, *phi).map_err(|e| e.to_string())?;
+                c.axoneme.set_state(state).map_err(|e| e.to_string())?;
+                c.bdf2.set_history(history);
+                c.power = *power;
+                c.refresh_outputs();
+                Ok(c)
+            })
+            .collect::<Result<Vec<_>, String>>()?;
         Ok(AxonemeFmu {
             layout: config.layout(),
             config,
