@@ -81,6 +81,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         wall / beats,
         max_tip
     );
+    let tip = ax.centreline()[n - 1];
+    println!(
+        "tip at t = {:.6e} s: ({:.9e}, {:.9e}) m",
+        total as f64 * dt,
+        tip.x,
+        tip.y
+    );
     // The explicit reference on a short window from the current state.
     let window = 2e-7;
     let mut rk = Rk23::new(Rk23Parameters::paper(1e-8, 1e-6, 1e-10))?;
