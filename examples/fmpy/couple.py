@@ -15,6 +15,7 @@ outputs of those stepped before them, step, and are read; then the exchange at t
 """
 
 import argparse
+import csv
 import os
 import sys
 import tomllib
@@ -163,11 +164,13 @@ def main():
     def time_at(k):
         return stop if k >= points else start + k * step
 
-    with open(args.out, "w") as out:
-        out.write(",".join(["time"] + ["%s.%s" % (a, b) for a, b in columns]) + "\n")
+    with open(args.out, "w", newline="") as out:
+        # csv quotes names with commas such as `cilium[1].r[2,1]`, like metachron's results.csv
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(["time"] + ["%s.%s" % (a, b) for a, b in columns])
 
         def row(t):
-            out.write(",".join([repr(t)] + [repr(by_name[a].values[b]) for a, b in columns]) + "\n")
+            writer.writerow([repr(t)] + [repr(by_name[a].values[b]) for a, b in columns])
 
         row(start)
         for k in range(points):

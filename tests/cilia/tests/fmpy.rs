@@ -1,6 +1,6 @@
 //! The independent check: fmpy's FMU2Slave couples the same FMUs of the cilia beat
 //! (`examples/scenarios/cilia-beat.toml`: `Filament` + `Rft`, 5 cycles at 200 steps per cycle)
-//! by Gauss-Seidel in the same order and on the same time grid (`examples/fmpy/couple_cilia.py`),
+//! by Gauss-Seidel in the same order and on the same time grid (`examples/fmpy/couple.py`),
 //! and must agree with `metachron` to a relative 1e-9 on every recorded output.
 //!
 //! Needs `METACHRON_PYTHON`: a Python with fmpy 0.3.32 (`tests/run.sh` sets it to its venv),
@@ -21,7 +21,7 @@ fn fmpy_gauss_seidel_agrees_with_metachron_to_1e_9() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("fmpy.csv");
     let output = std::process::Command::new(&python)
-        .arg(root.join("examples/fmpy/couple_cilia.py"))
+        .arg(root.join("examples/fmpy/couple.py"))
         .arg(&file)
         .arg("--out")
         .arg(&csv)
@@ -30,7 +30,7 @@ fn fmpy_gauss_seidel_agrees_with_metachron_to_1e_9() {
         .expect("python runs");
     assert!(
         output.status.success(),
-        "couple_cilia.py failed:\n{}\n{}",
+        "couple.py failed:\n{}\n{}",
         String::from_utf8_lossy(&output.stdout),
         String::from_utf8_lossy(&output.stderr)
     );
