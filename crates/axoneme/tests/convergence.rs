@@ -1,4 +1,5 @@
 //! Convergence and integrator tests: mesh convergence of the axoneme tip (n_B = 10, 20, 40),
+//! static and over a beat,
 //! observed order of BDF2 against an analytic damped oscillator, the paper's RK2(3) against the
 //! same, BDF2 vs RK2(3) on a beam with rotational dynamics, and implicit drag on the axoneme.
 
@@ -60,6 +61,126 @@ fn mesh_convergence_of_tip_position_under_dynein_wave() {
     );
     assert!(order > 1.7, "observed order {order}");
     assert!(d2 < 0.05 * (tips[2] - Vector3::new(l, 0.0, 0.0)).norm());
+}
+
+/// The `beat` example's axoneme at `n` elements per microtubule: resistive-force drag
+/// (ζ = 4πμ/(ln(2L/a) + 1/2) per unit length, μ = 1e-3 Pa s, lumped on the stations, implicit),
+/// the travelling dynein wave, the static equilibrium at t = 0, then BDF2 at `steps_per_beat`
+/// steps of a 15 Hz beat. Returns the tip (last centreline station) after every `every` steps,
+/// `samples` times.
+fn beat_tip_samples(
+    n: usize,
+    steps_per_beat: usize,
+    every: usize,
+    samples: usize,
+) -> Vec<Vector3<f64>> {
+    let mut c = AxonemeConfig::paper();
+    c.elements_per_microtubule = n;
+    let mut ax = Axoneme::new(&c).unwrap();
+    let l = c.geometry.length;
+    let stations = ax.station_count();
+    let ds = l / (stations - 1) as f64;
+    let zeta = 4.0 * PI * 1e-3 / ((2.0 * l / (0.5 * c.geometry.cilium_diameter)).ln() + 0.5);
+    let loads: Vec<CentrelineLoad> = (0..stations)
+        .map(|i| CentrelineLoad {
+            resistance: Matrix3::identity() * zeta * if i + 1 == stations { 0.5 * ds } else { ds },
+            ..CentrelineLoad::zero()
+        })
+        .collect();
+    ax.set_centreline_loads(&loads).unwrap();
+    ax.set_dynein(&travelling_wave(&ax, 1e-5)).unwrap();
+    ax.solve_static(0.0, 4, &NewtonParameters::default())
+        .unwrap();
+    let dt = 1.0 / 15.0 / steps_per_beat as f64;
+    let mut bdf = Bdf2::new(NewtonParameters::default()).unwrap();
+    let mut tips = Vec::with_capacity(samples);
+    for k in 0..every * samples {
+        ax.step(&mut bdf, k as f64 * dt, dt).unwrap();
+        if (k + 1) % every == 0 {
+            tips.push(*ax.centreline().last().unwrap());
+        }
+    }
+    tips
+}
+
+/// The tip trajectory over one beat (the `beat` example: drag, travelling wave 1e-5 N/m, 15 Hz)
+/// at n_B = 10, 20, 40, sampled every 0.1 beat, BDF2 at a fixed 50 steps per beat.
+///
+/// Measured (release, one core, about 11 s): max |tip10 - tip20| = 2.62e-9 m (3.7e-4 L),
+/// max |tip20 - tip40| = 5.51e-10 m (7.9e-5 L), observed order 2.25, Richardson error of
+/// n_B = 40 1.46e-10 m (2.1e-5 L); the tip excursion is 1.47e-7 m.
+///
+/// Time-step error: against 100 steps per beat the 50-step tip differs by at most 1.6e-10 m at
+/// t = 0.1 beat (start-up) and 5e-11 m later, nearly the same at every n_B (1.6e-10, 1.3e-10,
+/// 1.2e-10 m at n_B = 10, 20, 40), so it cancels in the mesh differences: those change by at most
+/// 3.4e-11 m (10-20) and 1.2e-11 m (20-40, 2 % of 5.5e-10 m) between 50 and 100 steps per beat,
+/// and the observed order by 0.001.
+///
+/// Order: the two-node Timoshenko elements (with the residual bending flexibility correction)
+/// with lumped drag and mass and linearly interpolated link anchors give second-order nodal
+/// displacements, so the threshold is 2 (the static test sees 3.9 because it has no lumped
+/// drag). Beyond n_B = 40 the paper configuration stops converging (max |tip40 - tip80| =
+/// 2.0e-10 m, |tip80 - tip160| = 2.4e-10 m, the same in the static problem) as the element length
+/// reaches the link spacing (87.5 nm = L/80) and the membrane cell width (77 nm): with the
+/// membrane and sheath stiffnesses divided by 10 the 20-40-80 order is 2.0. Hence the mesh triple
+/// 10, 20, 40 and a Richardson bound a little above its estimate.
+#[test]
+fn mesh_convergence_of_tip_over_a_beat() {
+    let l = 7e-6;
+    let (steps_per_beat, every, samples) = (50, 5, 10);
+    let start = std::time::Instant::now();
+    let tips: Vec<Vec<Vector3<f64>>> = [10, 20, 40]
+        .into_iter()
+        .map(|n| beat_tip_samples(n, steps_per_beat, every, samples))
+        .collect();
+    let wall = start.elapsed().as_secs_f64();
+    let max_diff = |a: &[Vector3<f64>], b: &[Vector3<f64>]| {
+        a.iter()
+            .zip(b)
+            .map(|(p, q)| (p - q).norm())
+            .fold(0.0, f64::max)
+    };
+    for (j, ((t10, t20), t40)) in tips[0].iter().zip(&tips[1]).zip(&tips[2]).enumerate() {
+        eprintln!(
+            "t = {:.1} beat: tip y (n_B = 10, 20, 40) = {:.6e}, {:.6e}, {:.6e} m; |10-20| = {:.2e} m, |20-40| = {:.2e} m",
+            (j + 1) as f64 * every as f64 / steps_per_beat as f64,
+            t10.y,
+            t20.y,
+            t40.y,
+            (t10 - t20).norm(),
+            (t20 - t40).norm()
+        );
+    }
+    let e10_20 = max_diff(&tips[0], &tips[1]);
+    let e20_40 = max_diff(&tips[1], &tips[2]);
+    let order = (e10_20 / e20_40).log2();
+    // Richardson: the n_B = 40 error is about (tip40 - tip20) / (2^p - 1) at each sample
+    let richardson = tips[2]
+        .iter()
+        .zip(&tips[1])
+        .map(|(t40, t20)| (t40 - t20).norm() / (2f64.powf(order) - 1.0))
+        .fold(0.0, f64::max);
+    let excursion = tips[2].iter().map(|p| p.y.abs()).fold(0.0, f64::max);
+    eprintln!(
+        "over one beat at {steps_per_beat} steps per beat: max |tip10 - tip20| = {e10_20:.3e} m ({:.2e} L), max |tip20 - tip40| = {e20_40:.3e} m ({:.2e} L), observed order {order:.3}, Richardson error of n_B = 40 {richardson:.3e} m ({:.2e} L), tip excursion {excursion:.3e} m; {wall:.1} s",
+        e10_20 / l,
+        e20_40 / l,
+        richardson / l
+    );
+    assert!(
+        excursion > 1e-2 * l,
+        "the tip hardly moves: {excursion:e} m"
+    );
+    assert!(
+        e20_40 < e10_20,
+        "no convergence: {e10_20:e} m then {e20_40:e} m"
+    );
+    assert!(order > 2.0, "observed order {order}");
+    assert!(
+        richardson < 5e-5 * l,
+        "Richardson error of n_B = 40: {:e} L",
+        richardson / l
+    );
 }
 
 /// Spring (k), mass (m), resistance (R) with constant force F from rest: the exact solution.
