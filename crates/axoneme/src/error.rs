@@ -67,6 +67,14 @@ pub enum AxonemeError {
         /// The rejected step (s).
         step: f64,
     },
+    /// The fluid model that supplies the centreline loads failed.
+    #[error("fluid model failed at t = {time:e} s: {message}")]
+    Fluid {
+        /// Simulation time (s).
+        time: f64,
+        /// The fluid model's message.
+        message: String,
+    },
     /// The explicit integrator needs positive mass on every degree of freedom.
     #[error("degree of freedom {dof} has zero mass; explicit integration impossible")]
     MasslessDof {

@@ -8,7 +8,7 @@
 //! micrometres, piconewtons and milliseconds (converted in [`units`] only).
 //!
 //! Module order is dependency order: units → rotations → elements → sections → structure →
-//! solvers → spline → configuration → phase adaptation → axoneme.
+//! solvers → spline → configuration → phase adaptation → axoneme → observed beat → fit.
 //!
 //! ```
 //! use metachron_axoneme::{Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters};
@@ -61,6 +61,10 @@ pub mod config;
 pub mod phase;
 
 pub mod axoneme;
+
+pub mod observed;
+
+pub mod fit;
 
 pub use axoneme::{Axoneme, AxonemeState, CentrelineLoad};
 pub use config::{AxonemeConfig, DyneinForcing, DyneinWave};

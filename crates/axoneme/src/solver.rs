@@ -40,7 +40,7 @@ impl Default for NewtonParameters {
 }
 
 impl NewtonParameters {
-    fn validate(&self) -> Result<()> {
+    pub(crate) fn validate(&self) -> Result<()> {
         if self.max_iterations == 0 {
             return Err(AxonemeError::InvalidParameter {
                 name: "max_iterations",

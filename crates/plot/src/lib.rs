@@ -134,6 +134,21 @@ pub fn beat_frames(file: &Path, prefix: &str, count: usize) -> Result<Vec<Frame>
 /// Draws centreline shapes into a PNG: y along the stroke horizontally, height above the
 /// epithelium vertically, both in micrometres at equal scale.
 pub fn plot_beat(frames: &[Frame], title: &str, file: &Path) -> Result<(), PlotError> {
+    draw(&[], frames, title, file)
+}
+
+/// Draws reference shapes (thin grey, e.g. an observed beat) under simulated ones (red in
+/// the power stroke, blue in the recovery stroke), same axes as [`plot_beat`].
+pub fn plot_comparison(
+    reference: &[Frame],
+    frames: &[Frame],
+    title: &str,
+    file: &Path,
+) -> Result<(), PlotError> {
+    draw(reference, frames, title, file)
+}
+
+fn draw(reference: &[Frame], frames: &[Frame], title: &str, file: &Path) -> Result<(), PlotError> {
     let draw_error = |e: &dyn std::fmt::Display| PlotError::Draw {
         file: file.to_path_buf(),
         message: e.to_string(),
@@ -141,7 +156,7 @@ pub fn plot_beat(frames: &[Frame], title: &str, file: &Path) -> Result<(), PlotE
     plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular())
         .map_err(|_| draw_error(&"the embedded font does not load"))?;
     let um = 1e6;
-    let all = frames.iter().flat_map(|f| f.points.iter());
+    let all = reference.iter().chain(frames).flat_map(|f| f.points.iter());
     let (mut y0, mut y1, mut x1) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
     for &(y, x) in all {
         y0 = y0.min(y * um);
@@ -171,14 +186,24 @@ pub fn plot_beat(frames: &[Frame], title: &str, file: &Path) -> Result<(), PlotE
         .light_line_style(WHITE)
         .draw()
         .map_err(|e| draw_error(&e))?;
-    for f in frames {
-        let color = if f.power_stroke { RED } else { BLUE };
-        chart
-            .draw_series(LineSeries::new(
-                f.points.iter().map(|&(y, x)| (y * um, x * um)),
-                color.stroke_width(2),
-            ))
-            .map_err(|e| draw_error(&e))?;
+    let grey = RGBColor(150, 150, 150);
+    let sets = [(reference, true), (frames, false)];
+    for (set, is_reference) in sets {
+        for f in set {
+            let style = if is_reference {
+                grey.stroke_width(1)
+            } else if f.power_stroke {
+                RED.stroke_width(2)
+            } else {
+                BLUE.stroke_width(2)
+            };
+            chart
+                .draw_series(LineSeries::new(
+                    f.points.iter().map(|&(y, x)| (y * um, x * um)),
+                    style,
+                ))
+                .map_err(|e| draw_error(&e))?;
+        }
     }
     root.present().map_err(|e| draw_error(&e))?;
     Ok(())
@@ -217,6 +242,11 @@ mod tests {
         let bytes = std::fs::read(&png).unwrap();
         assert_eq!(&bytes[1..4], b"PNG");
         assert!(bytes.len() > 5000);
+        let both = dir.join("comparison.png");
+        plot_comparison(&frames[..10], &frames[10..], "test", &both).unwrap();
+        let compared = std::fs::read(&both).unwrap();
+        assert_eq!(&compared[1..4], b"PNG");
+        assert!(plot_comparison(&[], &[], "empty", &both).is_err());
         assert!(beat_frames(&csv, "c.cilium[2]", 20).is_err());
     }
 }

@@ -1,0 +1,469 @@
+//! Least-squares fit of the dynein forces of eq. 12 to the observed beat (Section 3.4).
+//!
+//! The paper determines the spline coefficients `a^(m)` and wavenumbers `k^(m)` of all pairs
+//! from `∂S/∂a = 0, ∂S/∂k = 0` with `S = Σ_l |F(X(tˡ)) - x(tˡ)|²`, `F` the centreline of the
+//! microtubule nodes and `x` the observed shape. Each evaluation of `S` is a simulation of the
+//! axoneme over a beat cycle in a fluid, so the fit uses a reduced, documented
+//! parameterisation of eq. 12 ([`BeatParameters`]):
+//!
+//! - `p^(m)(s) = w_m P(s)`, with `w_m = sin(2π(m + ½)/9)` the sliding of pair m (A of doublet
+//!   m to B of doublet m+1) per unit bend in the beat plane (the doublets sit at angles
+//!   `2πm/9` from the beat direction), and `P(s)` a natural cubic spline through `K` equally
+//!   spaced knots, evaluated at the beam nodes to give the `a^(m)`;
+//! - one wavenumber `k` for all pairs;
+//! - the phase origin of the observation, `φ_obs = ωt + ψ` (the paper's φ = 0 for the single
+//!   cilium fixes the forcing's origin; the observed beat's origin is arbitrary).
+//!
+//! The minimisation is Levenberg-Marquardt on the residual vector (centreline minus observed
+//! shape at every sample time and station, in units of L) with forward-difference Jacobians,
+//! whose columns are simulated in parallel. A simulation that fails (Newton diverges: the
+//! structure buckles) rejects the trial step like a cost increase.
+
+use crate::axoneme::{Axoneme, CentrelineLoad};
+use crate::config::{AxonemeConfig, DyneinForcing, DyneinWave};
+use crate::error::{AxonemeError, Result};
+use crate::observed::ObservedBeat;
+use crate::solver::{Bdf2, NewtonParameters};
+use crate::spline::CubicSpline;
+use nalgebra::{DMatrix, DVector, Vector3};
+use rayon::prelude::*;
+use std::f64::consts::PI;
+
+/// Number of doublet pairs.
+const PAIRS: usize = 9;
+
+/// Scale of the knot amplitudes in the fit's unknowns (N/m).
+const FORCE_SCALE: f64 = 1e-5;
+
+/// Weight `w_m = sin(2π(m + ½)/9)` of pair m for bending in the beat plane: proportional to
+/// the sliding between doublets m and m+1 when the axoneme bends towards +y.
+pub fn pair_weight(m: usize) -> f64 {
+    (2.0 * PI * (m as f64 + 0.5) / PAIRS as f64).sin()
+}
+
+/// The fluid that loads the centreline: given the time (s), centreline positions (m) and
+/// velocities (m/s), fill one [`CentrelineLoad`] per station. An `Err` stops the simulation.
+pub trait CentrelineFluid: Sync {
+    /// Loads for the coming step.
+    fn loads(
+        &self,
+        time: f64,
+        positions: &[Vector3<f64>],
+        velocities: &[Vector3<f64>],
+        out: &mut [CentrelineLoad],
+    ) -> std::result::Result<(), String>;
+}
+
+/// A beat to fit: the centreline shape at a phase, length-normalised.
+pub trait BeatTarget: Sync {
+    /// `stations + 1` points `(x, h)` in units of L at equal arc-length fractions, base
+    /// first, at phase `φ` (rad): `x` along the effective stroke, `h` height above the wall.
+    fn shape(&self, phase: f64, stations: usize) -> Vec<(f64, f64)>;
+}
+
+impl BeatTarget for ObservedBeat {
+    fn shape(&self, phase: f64, stations: usize) -> Vec<(f64, f64)> {
+        ObservedBeat::shape(self, phase, stations)
+    }
+}
+
+/// How a beat cycle is simulated and sampled.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CycleSetup {
+    /// The structure.
+    pub config: AxonemeConfig,
+    /// Beat angular frequency ω (rad/s).
+    pub angular_frequency: f64,
+    /// BDF2 steps per beat period.
+    pub steps_per_beat: usize,
+    /// Whole beats simulated before the sampled one (the start transient decays).
+    pub transient_beats: usize,
+    /// Sample times per beat (must divide `steps_per_beat`).
+    pub samples: usize,
+    /// Newton parameters of the static start and the steps.
+    pub newton: NewtonParameters,
+}
+
+impl CycleSetup {
+    /// Check the counts.
+    pub fn validate(&self) -> Result<()> {
+        self.config.validate()?;
+        if !(self.angular_frequency.is_finite() && self.angular_frequency > 0.0) {
+            return Err(AxonemeError::InvalidParameter {
+                name: "angular_frequency",
+                value: self.angular_frequency,
+                reason: "must be finite and > 0",
+            });
+        }
+        if self.samples == 0
+            || self.steps_per_beat == 0
+            || !self.steps_per_beat.is_multiple_of(self.samples)
+        {
+            return Err(AxonemeError::InvalidParameter {
+                name: "samples",
+                value: self.samples as f64,
+                reason: "must be >= 1 and divide steps_per_beat",
+            });
+        }
+        self.newton.validate()
+    }
+
+    /// Beat period (s).
+    pub fn period(&self) -> f64 {
+        2.0 * PI / self.angular_frequency
+    }
+}
+
+/// The reduced parameterisation of eq. 12 (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BeatParameters {
+    /// `P(s)` at `K` equally spaced knots from the base (s = 0) to the tip (s = L) (N/m).
+    pub knots: Vec<f64>,
+    /// Wavenumber `k` of all pairs (rad/m).
+    pub wavenumber: f64,
+    /// Phase origin of the observation `ψ`, `φ_obs = ωt + ψ` (rad).
+    pub phase_shift: f64,
+}
+
+impl BeatParameters {
+    /// The dynein forcing of eq. 12 on the `nodes` = n_B + 1 beam nodes of a cilium of
+    /// `length` (m), at angular frequency `omega` (rad/s); every φ^(m) = 0.
+    pub fn forcing(&self, nodes: usize, length: f64, omega: f64) -> Result<DyneinForcing> {
+        let k = self.knots.len();
+        let knots: Vec<f64> = (0..k)
+            .map(|i| length * i as f64 / (k.max(2) - 1) as f64)
+            .collect();
+        let spline =
+            CubicSpline::natural(&knots, &self.knots).ok_or(AxonemeError::InvalidParameter {
+                name: "knots",
+                value: k as f64,
+                reason: "need at least two finite knot values",
+            })?;
+        let profile: Vec<f64> = (0..nodes)
+            .map(|i| spline.eval(length * i as f64 / (nodes - 1) as f64))
+            .collect();
+        Ok(DyneinForcing {
+            angular_frequency: omega,
+            waves: (0..PAIRS)
+                .map(|m| DyneinWave {
+                    amplitude: profile.iter().map(|p| p * pair_weight(m)).collect(),
+                    wavenumber: self.wavenumber,
+                    phase: 0.0,
+                })
+                .collect(),
+        })
+    }
+
+    /// Scaled unknowns of the fit: knots / 1e-5 N/m, k L, ψ.
+    fn to_unknowns(&self, length: f64) -> Vec<f64> {
+        let mut u: Vec<f64> = self.knots.iter().map(|v| v / FORCE_SCALE).collect();
+        u.push(self.wavenumber * length);
+        u.push(self.phase_shift);
+        u
+    }
+
+    fn from_unknowns(u: &[f64], length: f64) -> Self {
+        let k = u.len() - 2;
+        BeatParameters {
+            knots: u[..k].iter().map(|v| v * FORCE_SCALE).collect(),
+            wavenumber: u[k] / length,
+            phase_shift: u[k + 1].rem_euclid(2.0 * PI),
+        }
+    }
+}
+
+/// Centreline shapes over the sampled beat.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimulatedCycle {
+    /// Sample times (s), `samples` of them over one period.
+    pub times: Vec<f64>,
+    /// Centreline positions (m) at each sample time, base first.
+    pub shapes: Vec<Vec<Vector3<f64>>>,
+    /// Newton iterations over the whole simulation.
+    pub newton_iterations: usize,
+}
+
+/// Simulate `setup.transient_beats + 1` beats of the axoneme under `forcing` in `fluid`,
+/// starting from the static equilibrium of the forces at t = 0, and sample the last one.
+pub fn simulate_cycle(
+    setup: &CycleSetup,
+    forcing: &DyneinForcing,
+    fluid: &dyn CentrelineFluid,
+) -> Result<SimulatedCycle> {
+    setup.validate()?;
+    let mut ax = Axoneme::new(&setup.config)?;
+    ax.set_dynein(forcing)?;
+    let n = ax.station_count();
+    let mut loads = vec![CentrelineLoad::zero(); n];
+    let apply = |ax: &mut Axoneme, loads: &mut [CentrelineLoad], t: f64| -> Result<()> {
+        fluid
+            .loads(t, &ax.centreline(), &ax.centreline_velocity(), loads)
+            .map_err(|message| AxonemeError::Fluid { time: t, message })?;
+        ax.set_centreline_loads(loads)
+    };
+    apply(&mut ax, &mut loads, 0.0)?;
+    let mut iterations = ax.solve_static(0.0, 4, &setup.newton)?.iterations;
+    let mut bdf = Bdf2::new(setup.newton)?;
+    let dt = setup.period() / setup.steps_per_beat as f64;
+    let start = setup.transient_beats * setup.steps_per_beat;
+    let every = setup.steps_per_beat / setup.samples;
+    let mut cycle = SimulatedCycle {
+        times: Vec::with_capacity(setup.samples),
+        shapes: Vec::with_capacity(setup.samples),
+        newton_iterations: 0,
+    };
+    for k in 0..start + setup.steps_per_beat {
+        if k >= start && (k - start).is_multiple_of(every) {
+            cycle.times.push(k as f64 * dt);
+            cycle.shapes.push(ax.centreline());
+        }
+        let t = k as f64 * dt;
+        apply(&mut ax, &mut loads, t)?;
+        iterations += ax.step(&mut bdf, t, dt)?.iterations;
+    }
+    cycle.newton_iterations = iterations;
+    Ok(cycle)
+}
+
+/// Residuals of `cycle` against `target` with phase origin `phase_shift`: for every
+/// sample l and station j ≥ 1, the three components of `(F_j(tˡ) - x_j(ωtˡ + ψ))/L`, the
+/// target shape placed with its height along the cilium axis x and its stroke along y.
+pub fn residuals(
+    cycle: &SimulatedCycle,
+    target: &dyn BeatTarget,
+    length: f64,
+    omega: f64,
+    phase_shift: f64,
+) -> Vec<f64> {
+    let mut r = Vec::with_capacity(cycle.shapes.len() * 3 * cycle.shapes[0].len());
+    for (t, shape) in cycle.times.iter().zip(&cycle.shapes) {
+        let stations = shape.len() - 1;
+        let observed = target.shape(omega * t + phase_shift, stations);
+        for (p, &(x, h)) in shape.iter().zip(&observed).skip(1) {
+            r.push(p.x / length - h);
+            r.push(p.y / length - x);
+            r.push(p.z / length);
+        }
+    }
+    r
+}
+
+/// RMS centreline distance (units of L) of a residual vector from [`residuals`].
+pub fn rms_distance(residuals: &[f64]) -> f64 {
+    let points = residuals.len() / 3;
+    (residuals.iter().map(|v| v * v).sum::<f64>() / points as f64).sqrt()
+}
+
+/// The phase origin ψ that minimises the RMS distance of `cycle` to `target`, by a scan of
+/// `scan` equal steps refined by golden-section search; returns `(ψ, rms)`.
+pub fn best_phase_shift(
+    cycle: &SimulatedCycle,
+    target: &dyn BeatTarget,
+    length: f64,
+    omega: f64,
+    scan: usize,
+) -> (f64, f64) {
+    let cost = |psi: f64| rms_distance(&residuals(cycle, target, length, omega, psi));
+    let h = 2.0 * PI / scan as f64;
+    let (mut best, mut best_cost) = (0.0, f64::INFINITY);
+    for i in 0..scan {
+        let psi = i as f64 * h;
+        let c = cost(psi);
+        if c < best_cost {
+            (best, best_cost) = (psi, c);
+        }
+    }
+    let (mut a, mut b) = (best - h, best + h);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..40 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if cost(c) < cost(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let psi = (0.5 * (a + b)).rem_euclid(2.0 * PI);
+    (psi, cost(psi))
+}
+
+/// One accepted Levenberg-Marquardt iterate, for progress reports.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitProgress {
+    /// Iteration (0: the initial guess).
+    pub iteration: usize,
+    /// RMS centreline distance (units of L).
+    pub rms: f64,
+    /// Damping parameter λ after the iteration.
+    pub damping: f64,
+    /// Simulations so far.
+    pub simulations: usize,
+    /// The parameters.
+    pub parameters: BeatParameters,
+}
+
+/// Why [`fit`] stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FitStop {
+    /// An accepted step lowered the RMS by less than the relative tolerance.
+    Tolerance,
+    /// The iteration limit was reached.
+    MaxIterations,
+    /// No trial step lowered the cost before the damping exceeded 1e8: every step along the
+    /// descent direction failed to simulate (the structure buckles) or raised the cost.
+    Damping,
+}
+
+/// Result of [`fit`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitReport {
+    /// The best parameters found.
+    pub parameters: BeatParameters,
+    /// Their simulated cycle.
+    pub cycle: SimulatedCycle,
+    /// RMS centreline distance to the observed beat (units of L).
+    pub rms: f64,
+    /// Accepted iterations.
+    pub iterations: usize,
+    /// Simulations run (including failed ones).
+    pub simulations: usize,
+    /// Trial simulations that failed (rejected steps).
+    pub failed_simulations: usize,
+    /// RMS after each accepted iteration, the initial guess first.
+    pub history: Vec<f64>,
+    /// Why the iteration stopped.
+    pub stop: FitStop,
+}
+
+/// Levenberg-Marquardt fit of [`BeatParameters`] to `target` from `initial`; at most `max_iterations`
+/// Jacobian evaluations; stops when an accepted step lowers the RMS by less than
+/// `relative_tolerance` or the damping exceeds 1e8. `progress` sees every accepted iterate.
+pub fn fit(
+    setup: &CycleSetup,
+    target: &dyn BeatTarget,
+    initial: &BeatParameters,
+    fluid: &dyn CentrelineFluid,
+    max_iterations: usize,
+    relative_tolerance: f64,
+    progress: &mut dyn FnMut(&FitProgress),
+) -> Result<FitReport> {
+    setup.validate()?;
+    let length = setup.config.geometry.length;
+    let omega = setup.angular_frequency;
+    let nodes = setup.config.elements_per_microtubule + 1;
+    let simulate = |u: &[f64]| -> Result<(SimulatedCycle, Vec<f64>)> {
+        let p = BeatParameters::from_unknowns(u, length);
+        let cycle = simulate_cycle(setup, &p.forcing(nodes, length, omega)?, fluid)?;
+        let r = residuals(&cycle, target, length, omega, p.phase_shift);
+        Ok((cycle, r))
+    };
+    let mut u = initial.to_unknowns(length);
+    let n = u.len();
+    let (mut cycle, mut r) = simulate(&u)?;
+    let mut simulations = 1;
+    let mut failed = 0;
+    let cost = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
+    let mut c = cost(&r);
+    let mut history = vec![rms_distance(&r)];
+    let mut lambda = 1e-2;
+    progress(&FitProgress {
+        iteration: 0,
+        rms: history[0],
+        damping: lambda,
+        simulations,
+        parameters: BeatParameters::from_unknowns(&u, length),
+    });
+    let mut iterations = 0;
+    let mut stop = FitStop::MaxIterations;
+    let h = 1e-2;
+    'outer: while iterations < max_iterations {
+        // Jacobian: forcing columns simulated in parallel, the phase column from the cycle.
+        let columns: Vec<Result<Vec<f64>>> = (0..n - 1)
+            .into_par_iter()
+            .map(|j| {
+                let mut up = u.clone();
+                up[j] += h;
+                match simulate(&up) {
+                    Ok((_, rp)) => Ok(rp.iter().zip(&r).map(|(a, b)| (a - b) / h).collect()),
+                    Err(_) => {
+                        // beyond a stability limit: backward difference
+                        up[j] = u[j] - h;
+                        let (_, rm) = simulate(&up)?;
+                        Ok(r.iter().zip(&rm).map(|(a, b)| (a - b) / h).collect())
+                    }
+                }
+            })
+            .collect();
+        simulations += n - 1;
+        let psi = u[n - 1];
+        let rp = residuals(&cycle, target, length, omega, psi + h);
+        let m = r.len();
+        let mut jac = DMatrix::<f64>::zeros(m, n);
+        for (j, col) in columns.into_iter().enumerate() {
+            let col = col?;
+            jac.column_mut(j).copy_from_slice(&col);
+        }
+        for i in 0..m {
+            jac[(i, n - 1)] = (rp[i] - r[i]) / h;
+        }
+        let rv = DVector::from_column_slice(&r);
+        let jtj = jac.transpose() * &jac;
+        let g = jac.transpose() * rv;
+        loop {
+            let mut a = jtj.clone();
+            for i in 0..n {
+                a[(i, i)] += lambda * jtj[(i, i)].max(1e-12);
+            }
+            let Some(step) = a.cholesky().map(|ch| ch.solve(&(-&g))) else {
+                lambda *= 4.0;
+                continue;
+            };
+            let trial: Vec<f64> = u.iter().zip(step.iter()).map(|(a, b)| a + b).collect();
+            simulations += 1;
+            match simulate(&trial) {
+                Ok((tc, tr)) if cost(&tr) < c => {
+                    let old = history.last().copied().unwrap_or(f64::INFINITY);
+                    u = trial;
+                    cycle = tc;
+                    r = tr;
+                    c = cost(&r);
+                    lambda = (lambda / 3.0).max(1e-7);
+                    iterations += 1;
+                    let rms = rms_distance(&r);
+                    history.push(rms);
+                    progress(&FitProgress {
+                        iteration: iterations,
+                        rms,
+                        damping: lambda,
+                        simulations,
+                        parameters: BeatParameters::from_unknowns(&u, length),
+                    });
+                    if old - rms < relative_tolerance * old {
+                        stop = FitStop::Tolerance;
+                        break 'outer;
+                    }
+                    break;
+                }
+                Ok(_) => lambda *= 4.0,
+                Err(_) => {
+                    failed += 1;
+                    lambda *= 4.0;
+                }
+            }
+            if lambda > 1e8 {
+                stop = FitStop::Damping;
+                break 'outer;
+            }
+        }
+    }
+    Ok(FitReport {
+        parameters: BeatParameters::from_unknowns(&u, length),
+        rms: rms_distance(&r),
+        cycle,
+        iterations,
+        simulations,
+        failed_simulations: failed,
+        history,
+        stop,
+    })
+}

@@ -1,0 +1,211 @@
+//! The least-squares machinery of the dynein fit (Section 3.4): the residual and phase
+//! origin against the observed beat, the reduced parameterisation of eq. 12, and the
+//! recovery of known parameters from a beat simulated with them.
+
+use metachron_axoneme::fit::{
+    self, BeatParameters, BeatTarget, CentrelineFluid, CycleSetup, SimulatedCycle, pair_weight,
+};
+use metachron_axoneme::observed::ObservedBeat;
+use metachron_axoneme::{AxonemeConfig, CentrelineLoad, NewtonParameters};
+use nalgebra::{Matrix3, Vector3};
+use std::f64::consts::PI;
+
+const L: f64 = 7e-6;
+const OMEGA: f64 = 2.0 * PI * 14.0;
+
+/// Isotropic drag ζ Δs per station (ζ of a slender body in water).
+struct Drag;
+
+impl CentrelineFluid for Drag {
+    fn loads(
+        &self,
+        _time: f64,
+        positions: &[Vector3<f64>],
+        _velocities: &[Vector3<f64>],
+        out: &mut [CentrelineLoad],
+    ) -> Result<(), String> {
+        let n = positions.len();
+        let ds = L / (n - 1) as f64;
+        for (i, o) in out.iter_mut().enumerate() {
+            let share = if i + 1 == n { 0.5 * ds } else { ds };
+            *o = CentrelineLoad {
+                resistance: Matrix3::identity() * 2.7e-3 * share,
+                ..CentrelineLoad::zero()
+            };
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn observed_shapes_have_zero_residual_at_their_own_phase_origin() {
+    let psi = 1.234;
+    let period = 2.0 * PI / OMEGA;
+    let times: Vec<f64> = (0..20).map(|l| period * (1.0 + l as f64 / 20.0)).collect();
+    let shapes = times
+        .iter()
+        .map(|t| {
+            ObservedBeat
+                .shape(OMEGA * t + psi, 20)
+                .into_iter()
+                .map(|(x, h)| Vector3::new(h * L, x * L, 0.0))
+                .collect()
+        })
+        .collect();
+    let cycle = SimulatedCycle {
+        times,
+        shapes,
+        newton_iterations: 0,
+    };
+    let r = fit::residuals(&cycle, &ObservedBeat, L, OMEGA, psi);
+    assert_eq!(r.len(), 20 * 20 * 3);
+    assert!(fit::rms_distance(&r) < 1e-12);
+    let (found, rms) = fit::best_phase_shift(&cycle, &ObservedBeat, L, OMEGA, 72);
+    assert!(
+        (found - psi).abs() < 1e-6,
+        "phase origin {found}, expected {psi}"
+    );
+    assert!(rms < 1e-6, "rms {rms}");
+    // a quarter cycle off is far off
+    let off = fit::rms_distance(&fit::residuals(
+        &cycle,
+        &ObservedBeat,
+        L,
+        OMEGA,
+        psi + 0.5 * PI,
+    ));
+    assert!(off > 0.2, "quarter-cycle offset gives only {off}");
+}
+
+#[test]
+fn reduced_parameterisation_spreads_one_profile_over_the_pairs() {
+    // the pair weights are the in-plane sliding pattern: antisymmetric under the mirror
+    // z -> -z (pair m <-> pair 8 - m) and summing to zero round the ring
+    let sum: f64 = (0..9).map(pair_weight).sum();
+    assert!(sum.abs() < 1e-14);
+    for m in 0..9 {
+        assert!((pair_weight(m) + pair_weight(8 - m)).abs() < 1e-14);
+    }
+    assert!(pair_weight(4).abs() < 1e-14 && pair_weight(1) > 0.8);
+    // two knots: the natural spline is the straight line between them
+    let p = BeatParameters {
+        knots: vec![3e-5, 1e-5],
+        wavenumber: 2.0,
+        phase_shift: 0.0,
+    };
+    let f = p.forcing(11, L, OMEGA).unwrap();
+    assert_eq!(f.waves.len(), 9);
+    assert_eq!(f.angular_frequency, OMEGA);
+    for (m, w) in f.waves.iter().enumerate() {
+        assert_eq!(w.amplitude.len(), 11);
+        assert_eq!((w.wavenumber, w.phase), (2.0, 0.0));
+        for (i, a) in w.amplitude.iter().enumerate() {
+            let expected = pair_weight(m) * (3e-5 - 2e-5 * i as f64 / 10.0);
+            assert!(
+                (a - expected).abs() < 1e-20,
+                "pair {m} node {i}: {a} vs {expected}"
+            );
+        }
+    }
+    let bad = BeatParameters {
+        knots: vec![1e-5],
+        ..p
+    };
+    assert!(bad.forcing(11, L, OMEGA).is_err());
+}
+
+/// A beat given by shapes at equally spaced phases from `phase0`, linear in phase between.
+struct SampledBeat {
+    phase0: f64,
+    shapes: Vec<Vec<(f64, f64)>>,
+}
+
+impl BeatTarget for SampledBeat {
+    fn shape(&self, phase: f64, stations: usize) -> Vec<(f64, f64)> {
+        let n = self.shapes.len();
+        let u = (phase - self.phase0).rem_euclid(2.0 * PI) / (2.0 * PI) * n as f64;
+        let (l, w) = (u.floor() as usize % n, u - u.floor());
+        let (a, b) = (&self.shapes[l], &self.shapes[(l + 1) % n]);
+        assert_eq!(a.len(), stations + 1);
+        a.iter()
+            .zip(b)
+            .map(|(p, q)| (p.0 + w * (q.0 - p.0), p.1 + w * (q.1 - p.1)))
+            .collect()
+    }
+}
+
+#[test]
+fn fit_recovers_the_parameters_of_a_simulated_beat() {
+    let mut config = AxonemeConfig::paper();
+    config.elements_per_microtubule = 6;
+    let setup = CycleSetup {
+        config,
+        angular_frequency: OMEGA,
+        steps_per_beat: 10,
+        transient_beats: 1,
+        samples: 5,
+        newton: NewtonParameters::default(),
+    };
+    let truth = BeatParameters {
+        knots: vec![3e-6, 1e-6],
+        wavenumber: PI / L,
+        phase_shift: 0.5,
+    };
+    let cycle = fit::simulate_cycle(&setup, &truth.forcing(7, L, OMEGA).unwrap(), &Drag).unwrap();
+    let target = SampledBeat {
+        phase0: OMEGA * cycle.times[0] + truth.phase_shift,
+        shapes: cycle
+            .shapes
+            .iter()
+            .map(|s| s.iter().map(|p| (p.y / L, p.x / L)).collect())
+            .collect(),
+    };
+    let tip_sweep = cycle.shapes.iter().map(|s| s[6].y).fold(f64::MIN, f64::max)
+        - cycle.shapes.iter().map(|s| s[6].y).fold(f64::MAX, f64::min);
+    assert!(
+        tip_sweep > 0.01 * L,
+        "the target beat barely moves: {tip_sweep} m"
+    );
+    let start = BeatParameters {
+        knots: vec![2.2e-6, 1.5e-6],
+        wavenumber: 0.7 * PI / L,
+        phase_shift: 0.3,
+    };
+    let mut rms = Vec::new();
+    let report = fit::fit(&setup, &target, &start, &Drag, 10, 1e-9, &mut |p| {
+        rms.push(p.rms)
+    })
+    .unwrap();
+    eprintln!(
+        "fit of a simulated beat: RMS {:.3e} -> {:.3e} L in {} iterations, {} simulations; {:?}",
+        rms[0], report.rms, report.iterations, report.simulations, report.parameters
+    );
+    assert!(
+        rms.windows(2).all(|w| w[1] < w[0]),
+        "RMS not decreasing: {rms:?}"
+    );
+    assert!(
+        rms[0] > 1e-3,
+        "the start is too close to test anything: {}",
+        rms[0]
+    );
+    assert!(
+        report.rms < 1e-3 * rms[0],
+        "RMS after the fit {}",
+        report.rms
+    );
+    let p = &report.parameters;
+    for (a, b) in p.knots.iter().zip(&truth.knots) {
+        assert!((a - b).abs() < 1e-3 * b, "knot {a} vs {b}");
+    }
+    assert!(
+        (p.wavenumber * L - PI).abs() < 1e-3 * PI,
+        "k L = {}",
+        p.wavenumber * L
+    );
+    assert!(
+        (p.phase_shift - 0.5).abs() < 1e-3,
+        "psi = {}",
+        p.phase_shift
+    );
+}
