@@ -39,18 +39,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         })
         .collect();
     ax.set_centreline_loads(&loads)?;
-    // A travelling wave, 15 Hz: pairs 0-3 push, 5-8 pull (bending in the beat plane).
+    // A travelling wave, 15 Hz: every pair with its in-plane sliding weight, 6e-4 N/m, half a
+    // wavelength per length (bending in the beat plane, tip angle about 0.4 rad).
     let f_beat = 15.0;
     let mut dynein = DyneinForcing::off(n);
     dynein.angular_frequency = 2.0 * PI * f_beat;
     for (m, w) in dynein.waves.iter_mut().enumerate() {
-        let sign = match m {
-            0..=3 => 1.0,
-            4 => 0.0,
-            _ => -1.0,
-        };
-        w.amplitude.fill(sign * 1e-5);
-        w.wavenumber = 2.0 * PI / l;
+        w.amplitude
+            .fill(6e-4 * metachron_axoneme::fit::pair_weight(m));
+        w.wavenumber = PI / l;
     }
     ax.set_dynein(&dynein)?;
     // Start from the equilibrium under the t = 0 forces (no impulsive onset of the motors).

@@ -410,26 +410,21 @@ impl Axoneme {
         Ok(())
     }
 
-    /// Distances `|x₂ - x₁|` between the attachment points of every dynein station (m), in
-    /// station order; pass the values of the previous step to [`Axoneme::dynein_work`].
-    pub fn attachment_distances(&self) -> Vec<f64> {
+    /// Sliding δ of every dynein station (m), in station order: the separation of the two
+    /// attachment points along the filaments, the displacement the motor force works on
+    /// ([`crate::element::dynein`]); pass the values of the previous step to
+    /// [`Axoneme::dynein_work`].
+    pub fn dynein_slidings(&self) -> Vec<f64> {
         let s = &self.structure;
         s.dyneins()
             .iter()
-            .map(|d| {
-                let pa = s.position(d.a.nodes[0]) * d.a.weights[0]
-                    + s.position(d.a.nodes[1]) * d.a.weights[1];
-                let pb = s.position(d.b.nodes[0]) * d.b.weights[0]
-                    + s.position(d.b.nodes[1]) * d.b.weights[1];
-                (pb - pa).norm()
-            })
+            .map(|d| d.slide(&s.x, &s.r) * units::LENGTH)
             .collect()
     }
 
     /// Dynein work `W(φ)` (J) and `W'(φ)` (J/rad) of Section 5 for the step from `time` (s)
-    /// to `time + step`, between the attachment distances `previous` (from
-    /// [`Axoneme::attachment_distances`] at `time`) and the current ones, for the cilium phase
-    /// offset `phase` (rad).
+    /// to `time + step`, between the slidings `previous` (from [`Axoneme::dynein_slidings`]
+    /// at `time`) and the current ones, for the cilium phase offset `phase` (rad).
     pub fn dynein_work(
         &self,
         previous: &[f64],
@@ -437,10 +432,10 @@ impl Axoneme {
         step: f64,
         phase: f64,
     ) -> Result<(f64, f64)> {
-        let now = self.attachment_distances();
+        let now = self.dynein_slidings();
         if previous.len() != now.len() {
             return Err(AxonemeError::LengthMismatch {
-                name: "previous attachment distances",
+                name: "previous dynein slidings",
                 expected: now.len(),
                 actual: previous.len(),
             });
@@ -470,7 +465,7 @@ impl Axoneme {
     }
 
     /// Apply Section 5's update to the cilium phase after a step from `time` by `step` whose
-    /// starting attachment distances were `previous`; returns `(new phase, W at the old phase)`.
+    /// starting slidings were `previous`; returns `(new phase, W at the old phase)`.
     pub fn adapt_phase(&mut self, previous: &[f64], time: f64, step: f64) -> Result<(f64, f64)> {
         let phi = self.phase_offset;
         let (w, dw) = self.dynein_work(previous, time, step, phi)?;

@@ -38,9 +38,26 @@ pub enum AxonemeError {
         "Newton diverged at t = {time:e} s after {iteration} iterations, residual {residual:e} N"
     )]
     NewtonDiverged {
-        /// Simulation time of the failed solve (s); load factor for static solves.
+        /// Simulation time of the failed solve (s).
         time: f64,
         /// Iterations carried out.
+        iteration: usize,
+        /// Largest nodal force residual at the last iteration (N).
+        residual: f64,
+    },
+    /// The static equilibrium could not be reached: Newton failed at a load factor even after
+    /// bisecting the load increment (typically the structure buckles under the forces).
+    #[error(
+        "no static equilibrium at t = {time:e} s: Newton diverged at load factor {load_factor} \
+         of the loads and dynein forces (after {iteration} iterations, residual {residual:e} N); \
+         the structure may buckle under these forces: lower the dynein amplitude or the loads"
+    )]
+    StaticDiverged {
+        /// Time at which the dynein forces were frozen (s).
+        time: f64,
+        /// Fraction λ of the full loads that could not be reached.
+        load_factor: f64,
+        /// Iterations carried out in the last attempt.
         iteration: usize,
         /// Largest nodal force residual at the last iteration (N).
         residual: f64,

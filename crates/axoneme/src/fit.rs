@@ -33,7 +33,7 @@ use std::f64::consts::PI;
 const PAIRS: usize = 9;
 
 /// Scale of the knot amplitudes in the fit's unknowns (N/m).
-const FORCE_SCALE: f64 = 1e-5;
+const FORCE_SCALE: f64 = 1e-4;
 
 /// Weight `w_m = sin(2π(m + ½)/9)` of pair m for bending in the beat plane: proportional to
 /// the sliding between doublets m and m+1 when the axoneme bends towards +y.
@@ -154,7 +154,7 @@ impl BeatParameters {
         })
     }
 
-    /// Scaled unknowns of the fit: knots / 1e-5 N/m, k L, ψ.
+    /// Scaled unknowns of the fit: knots / 1e-4 N/m, k L, ψ.
     fn to_unknowns(&self, length: f64) -> Vec<f64> {
         let mut u: Vec<f64> = self.knots.iter().map(|v| v / FORCE_SCALE).collect();
         u.push(self.wavenumber * length);

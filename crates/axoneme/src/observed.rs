@@ -129,6 +129,54 @@ impl ObservedBeat {
     }
 }
 
+impl ObservedBeat {
+    /// RMS distance (units of L) over `samples` equally spaced phases and the stations
+    /// `1..=stations` between the observed beat and the straight cilium (`x = 0`, `h = σ`).
+    pub fn straight_distance(&self, samples: usize, stations: usize) -> f64 {
+        self.distance_beyond(samples, stations, false)
+    }
+
+    /// The least RMS distance (units of L, same sampling) that a centreline moving as the
+    /// straight cilium plus a first harmonic in the phase can reach: the time mean of the
+    /// observed deviation from straight plus its harmonics 2 and higher. Eq. 12 has no time
+    /// mean and one harmonic, so a response linear in the dynein forces is bounded by this;
+    /// only the large-deflection nonlinearity can go below it.
+    pub fn linear_response_bound(&self, samples: usize, stations: usize) -> f64 {
+        self.distance_beyond(samples, stations, true)
+    }
+
+    #[allow(clippy::needless_range_loop)] // station j indexes every sampled shape
+    fn distance_beyond(&self, samples: usize, stations: usize, remove_first: bool) -> f64 {
+        let phases: Vec<f64> = (0..samples)
+            .map(|l| 2.0 * std::f64::consts::PI * l as f64 / samples as f64)
+            .collect();
+        let shapes: Vec<Vec<(f64, f64)>> =
+            phases.iter().map(|p| self.shape(*p, stations)).collect();
+        let mut sum = 0.0;
+        for j in 1..=stations {
+            let sigma = j as f64 / stations as f64;
+            for c in 0..2 {
+                let value = |l: usize| {
+                    let (x, h) = shapes[l][j];
+                    if c == 0 { x } else { h - sigma }
+                };
+                let (mut a, mut b) = (0.0, 0.0);
+                if remove_first {
+                    for (l, p) in phases.iter().enumerate() {
+                        a += 2.0 / samples as f64 * value(l) * p.cos();
+                        b += 2.0 / samples as f64 * value(l) * p.sin();
+                    }
+                }
+                for (l, p) in phases.iter().enumerate() {
+                    let r = value(l) - a * p.cos() - b * p.sin();
+                    sum += r * r;
+                }
+            }
+        }
+        (sum / (samples * stations) as f64).sqrt()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -167,6 +215,17 @@ mod tests {
         assert!((xmax - xmin - 1.2).abs() < 0.1, "sweep {}", xmax - xmin);
         let forward = (0..n).filter(|&k| tips[(k + 1) % n].0 > tips[k].0).count();
         assert!(forward * 3 < n, "effective stroke {forward} of {n}");
+    }
+
+    /// The distances the fit is judged against (20 phases, 20 stations; the same numbers from
+    /// an independent NumPy evaluation of the table: 0.29838 and 0.17106).
+    #[test]
+    fn straight_distance_and_linear_response_bound() {
+        let beat = ObservedBeat;
+        let straight = beat.straight_distance(20, 20);
+        let bound = beat.linear_response_bound(20, 20);
+        assert!((straight - 0.29838).abs() < 2e-4, "{straight}");
+        assert!((bound - 0.17106).abs() < 2e-4, "{bound}");
     }
 
     /// The renormalised shapes have unit length, equal spacing, start at the base and agree

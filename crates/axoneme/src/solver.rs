@@ -108,8 +108,8 @@ impl Structure {
     /// Static equilibrium `f_int(X) = λ F` under the current nodal loads and the dynein forces
     /// frozen at time `time` (s), reached in `load_steps` equal load increments, each solved by
     /// Newton's method on the tangent `K_m + K_G`. An increment whose Newton iteration fails is
-    /// bisected (up to 12 times) before [`AxonemeError::NewtonDiverged`] is returned; the
-    /// error's `time` field then holds the load factor λ that could not be reached. Node
+    /// bisected (up to 12 times) before [`AxonemeError::StaticDiverged`] is returned with the
+    /// load factor λ that could not be reached. Node
     /// velocities are set to zero (a static state is at rest).
     pub fn solve_static(
         &mut self,
@@ -157,7 +157,19 @@ impl Structure {
                     self.restore(&start);
                     bisections += 1;
                     if bisections > 12 {
-                        break Err(e);
+                        break Err(match e {
+                            AxonemeError::NewtonDiverged {
+                                iteration,
+                                residual,
+                                ..
+                            } => AxonemeError::StaticDiverged {
+                                time,
+                                load_factor: target,
+                                iteration,
+                                residual,
+                            },
+                            other => other,
+                        });
                     }
                     dl *= 0.5;
                 }

@@ -647,9 +647,9 @@ impl Structure {
         }
         for (d, drive) in self.dyneins.iter().zip(&self.drive) {
             let force = self.dynein_force(d, drive, t);
-            let f = d.evaluate(&self.x, force, tangent.then_some(&mut k));
-            let slots = self.slots_translational(d.nodes());
-            visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
+            let f = d.evaluate(&self.x, &self.r, force, tangent.then_some(&mut k24));
+            let slots = self.slots_frame4(d.nodes());
+            visit(&slots, f.as_slice(), tangent.then_some(k24.as_slice()));
         }
     }
 

@@ -1,5 +1,5 @@
 //! Validation of the assembled 9+2 axoneme: springs, effective bending stiffness bounds and
-//! limits, bending by a uniform dynein shear (sliding-filament prediction), mesh convergence.
+//! limits, bending by a uniform dynein shear (sliding-filament prediction), rigid rotations.
 
 use metachron_axoneme::axoneme::{DOUBLETS, MICROTUBULES};
 use metachron_axoneme::element::Anchor;
@@ -92,12 +92,6 @@ fn stiffness_terms(ax: &Axoneme) -> (f64, f64, f64) {
     (microtubules, sliding, surfaces)
 }
 
-/// `(ΣEI + surfaces, ΣEI + sliding + surfaces)`.
-fn bounds(ax: &Axoneme) -> (f64, f64) {
-    let (mt, sl, su) = stiffness_terms(ax);
-    (mt + su, mt + sl + su)
-}
-
 /// EI_eff = P L³ / (3 δ) from a transverse tip load on the centreline giving δ/L ≈ 1e-4 for
 /// the stiffness `guess`.
 fn effective_bending_stiffness(config: &AxonemeConfig, guess: f64) -> f64 {
@@ -187,69 +181,111 @@ fn effective_bending_stiffness_between_bounds_and_tends_to_limits() {
     assert!(deficits[0] > 0.0 && order > 1.5);
 }
 
-/// Dynein forcing: uniform force per length `f` on pair 0 (doublet 0 → 1) and `-f` on pair 8
-/// (doublet 8 → 0): doublet 0 is pushed baseward by 2f, doublets 1 and 8 tipward by f; the
-/// couple bends the axoneme in the x-y plane.
-fn symmetric_uniform_shear(ax: &Axoneme, f: f64) -> DyneinForcing {
+/// Dynein forcing: uniform force per length `f` on every pair m with the in-plane weight
+/// `sin(2π(m + ½)/9)` (the sliding pattern of a bend in the x-y plane).
+fn in_plane_uniform_shear(ax: &Axoneme, f: f64) -> DyneinForcing {
     let mut d = DyneinForcing::off(ax.station_count());
-    d.waves[0].amplitude.fill(f);
-    d.waves[8].amplitude.fill(-f);
+    for (m, w) in d.waves.iter_mut().enumerate() {
+        w.amplitude
+            .fill(f * (2.0 * PI * (m as f64 + 0.5) / 9.0).sin());
+    }
     d
 }
 
-/// Tip deflection and mid-length curvature under the symmetric uniform dynein shear.
-fn dynein_bending(nexin_factor: f64, f: f64) -> (f64, f64, f64) {
-    let mut c = AxonemeConfig::paper();
-    c.links.nexin *= nexin_factor;
-    let mut ax = Axoneme::new(&c).unwrap();
-    ax.set_dynein(&symmetric_uniform_shear(&ax, f)).unwrap();
+/// Sliding-filament model of the ring (Brokaw; Camalet & Jülicher 2000) for inextensible
+/// doublets at fixed radius: a bend θ(s) in the x-y plane slides pair m by `Δy_m θ`
+/// (`Δy_m = y_{m+1} - y_m`), so with the energy `½ EI θ'² + ½ K θ² - M θ` per length,
+/// `K = (k/ℓ) Σ Δy_m²` (nexin k every ℓ) and `M = Σ f_m Δy_m` (motor force per length f_m),
+/// `EI θ'' = K θ - M`, `θ(0) = 0`, `θ'(L) = 0`:
+/// `θ(s) = (M/K) (1 - cosh λ(L - s)/cosh λL)`, `λ² = K/EI`, EI the sum of the 11 tubules.
+fn sliding_filament_angle(c: &AxonemeConfig, f: f64, s: f64) -> f64 {
+    let (theta_inf, lambda) = sliding_filament_parameters(c, f);
+    let l = c.geometry.length;
+    theta_inf * (1.0 - (lambda * (l - s)).cosh() / (lambda * l).cosh())
+}
+
+/// `(M/K, λ)` of [`sliding_filament_angle`].
+fn sliding_filament_parameters(c: &AxonemeConfig, f: f64) -> (f64, f64) {
+    let r0 = 0.5 * c.geometry.doublet_circle_diameter;
+    let y = |m: usize| r0 * (2.0 * PI * (m % 9) as f64 / 9.0).cos();
+    let (mut k_sum, mut m_sum) = (0.0, 0.0);
+    for m in 0..9 {
+        let dy = y(m + 1) - y(m);
+        k_sum += dy * dy;
+        m_sum += f * (2.0 * PI * (m as f64 + 0.5) / 9.0).sin() * dy;
+    }
+    let k = c.links.nexin / c.links.spacing * k_sum;
+    let ei = MICROTUBULES as f64 * c.microtubule.bending_stiffness;
+    (m_sum / k, (k / ei).sqrt())
+}
+
+/// Centreline tangent angles at the stations (atan2 of the chord between neighbours) and
+/// the out-of-plane tip displacement under the in-plane uniform shear.
+fn dynein_bending(c: &AxonemeConfig, f: f64) -> (Vec<f64>, f64) {
+    let mut ax = Axoneme::new(c).unwrap();
+    ax.set_dynein(&in_plane_uniform_shear(&ax, f)).unwrap();
     ax.solve_static(0.0, 1, &newton()).unwrap();
     let cl = ax.centreline();
-    let n = cl.len() - 1;
-    let h = c.geometry.length / n as f64;
-    let mid = n / 2;
-    let kappa = (cl[mid + 1].y - 2.0 * cl[mid].y + cl[mid - 1].y) / (h * h);
-    (cl[n].y, kappa, cl[n].z)
+    let angles = (1..cl.len())
+        .map(|i| {
+            let t = cl[i] - cl[i - 1];
+            t.y.atan2(t.x)
+        })
+        .collect();
+    (angles, cl[cl.len() - 1].z)
 }
 
 #[test]
 fn uniform_dynein_shear_bends_axoneme_to_sliding_filament_curvature() {
-    // Sliding-filament model with rigid cross-links: the dynein shear f between doublets at
-    // transverse distance Δy is a distributed couple m = f Δy on the composite beam
-    // (Δy = 2 R₀ (1 - cos 40°) for the symmetric pattern), so κ(s) = m (L - s)/EI_c and the
-    // tip deflects by m L³/(3 EI_c), EI_c the sliding-filament (upper) stiffness. Without
-    // cross-links the motors only stretch the doublets: no bending.
-    let c = AxonemeConfig::paper();
-    let (_, ei_c) = bounds(&Axoneme::new(&c).unwrap());
-    // (the dynein couple causes no transverse shear force, so the beams' shear correction
-    // plays no role here)
+    // The motors slide the doublets against the nexin links; the axoneme bends by the angle
+    // the sliding-filament model predicts, proportional to f/k, not by stretching the
+    // doublets. Compared at the element midpoints (the chord angle of a two-node element is
+    // its midpoint tangent to second order) between 4 elements (700 nm) from the base and 4
+    // from the tip (or 2/λ if wider): the analytic model has no tip layer, the discrete one has
+    // a full nexin link but half a motor's tributary length at the tip station, so θ falls by
+    // 13 % over the last element (paper nexin), over about 1/λ from the tip. Membrane and sheath made negligible (their in-plane shear also
+    // resists sliding). Measured: 1.9 % (paper nexin) and 1.1 % (nexin/100) off at most in
+    // the interior (the doublets are not quite inextensible).
+    let mut c = AxonemeConfig::paper();
+    c.elements_per_microtubule = 40;
+    c.surfaces.membrane *= 1e-4;
+    c.surfaces.central_sheath *= 1e-4;
     let l = c.geometry.length;
-    let r0 = 0.5 * c.geometry.doublet_circle_diameter;
-    let dy = 2.0 * r0 * (1.0 - (2.0 * PI / 9.0).cos());
-    let f = 1e-3 * 3.0 * ei_c / (dy * l * l); // δ/L = 1e-3 in the rigid limit
-    let m = f * dy;
-    let defl = m * l.powi(3) / (3.0 * ei_c);
-    let kappa_exact = m * (0.5 * l) / ei_c;
-    let (tip, kappa, z) = dynein_bending(1e5, f);
-    let e_defl = (tip.abs() - defl) / defl;
-    let e_kappa = (kappa.abs() - kappa_exact) / kappa_exact;
-    println!(
-        "rigid links: tip δ {tip:e} vs {defl:e} (rel {e_defl:e}); κ(L/2) {kappa:e} vs {kappa_exact:e} (rel {e_kappa:e}); out of plane {z:e}"
-    );
-    assert!(e_defl.abs() < 0.01, "tip deflection error {e_defl}");
-    assert!(e_kappa.abs() < 0.01, "curvature error {e_kappa}");
-    assert!(z.abs() < 1e-9 * tip.abs());
-    let (tip_paper, _, _) = dynein_bending(1.0, f);
-    let (tip_free, _, _) = dynein_bending(1e-6, f);
-    let (tip_weak, _, _) = dynein_bending(1e-2, f);
-    println!(
-        "paper nexin: tip δ {tip_paper:e} ({:.4} of rigid); nexin/100: {:.4}; free sliding: {:.4}",
-        tip_paper / tip,
-        tip_weak / tip,
-        tip_free / tip
-    );
-    assert!(tip_paper.abs() < tip.abs() && tip_weak.abs() < tip_paper.abs());
-    assert!(tip_free.abs() < tip_weak.abs());
+    let h = l / 40.0;
+    let mut worst = Vec::new();
+    for (nexin_factor, f) in [(1.0, 1e-5), (1e-2, 1e-7)] {
+        let mut cc = c;
+        cc.links.nexin *= nexin_factor;
+        let (angles, z) = dynein_bending(&cc, f);
+        let (theta_inf, lambda) = sliding_filament_parameters(&cc, f);
+        let tip_layer = (4.0f64).max((2.0 / (lambda * h)).ceil()) as usize;
+        let mut err: f64 = 0.0;
+        for (e, a) in angles.iter().enumerate().take(40 - tip_layer).skip(4) {
+            let exact = sliding_filament_angle(&cc, f, (e as f64 + 0.5) * h);
+            err = err.max((a - exact).abs() / theta_inf.abs());
+        }
+        println!(
+            "nexin x{nexin_factor}: θ(L/2) {:.4e} rad, sliding-filament {:.4e}; worst relative error in the interior {err:.2e}; tip z {z:e} m",
+            angles[20],
+            sliding_filament_angle(&cc, f, 20.5 * h)
+        );
+        assert!(
+            theta_inf.abs() > 1e-4,
+            "the test bends too little: {theta_inf}"
+        );
+        assert!(z.abs() < 1e-9 * l, "out of plane {z}");
+        worst.push(err);
+    }
+    assert!(worst[0] < 0.03 && worst[1] < 0.03, "errors {worst:?}");
+    // Proportional to 1/k: the same sliding force on 100 times softer links bends 100 times
+    // more (the f above are chosen for the same θ∞ ratio check).
+    let mut soft = c;
+    soft.links.nexin *= 1e-2;
+    let (stiff_angles, _) = dynein_bending(&c, 1e-6);
+    let (soft_angles, _) = dynein_bending(&soft, 1e-6);
+    let ratio = soft_angles[30] / stiff_angles[30];
+    println!("θ(3L/4) ratio for nexin/100 at equal force: {ratio:.2}");
+    assert!(ratio > 50.0, "softer nexin must bend more: ratio {ratio}");
 }
 
 #[test]

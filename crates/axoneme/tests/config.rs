@@ -91,16 +91,19 @@ fn bad_input_is_an_error_value() {
         ..NewtonParameters::default()
     };
     match ax.solve_static(0.0, 1, &newton) {
-        Err(AxonemeError::NewtonDiverged {
-            time,
-            iteration,
-            residual,
-        }) => {
-            println!(
-                "diverged at load factor {time}, {iteration} iterations, residual {residual:e} N"
-            );
-            assert!(time > 0.0 && time <= 1.0 && iteration == 1 && residual > 0.0);
+        Err(
+            e @ AxonemeError::StaticDiverged {
+                time,
+                load_factor,
+                iteration,
+                residual,
+            },
+        ) => {
+            println!("{e}");
+            assert!(time == 0.0 && load_factor > 0.0 && load_factor <= 1.0);
+            assert!(iteration == 1 && residual > 0.0);
+            assert!(e.to_string().contains("lower the dynein amplitude"));
         }
-        other => panic!("expected NewtonDiverged, got {other:?}"),
+        other => panic!("expected StaticDiverged, got {other:?}"),
     }
 }

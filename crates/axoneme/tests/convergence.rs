@@ -13,17 +13,14 @@ use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::f64::consts::PI;
 
 fn travelling_wave(ax: &Axoneme, amplitude: f64) -> DyneinForcing {
-    // pairs on one side push, on the other pull: a bending couple in the x-y plane
+    // every pair with its in-plane sliding weight: a bend in the x-y plane; half a wavelength
+    // per cilium length
     let mut d = DyneinForcing::off(ax.station_count());
     d.angular_frequency = 2.0 * PI * 15.0;
     for (m, w) in d.waves.iter_mut().enumerate() {
-        let sign = match m {
-            0..=3 => 1.0,
-            4 => 0.0,
-            _ => -1.0,
-        };
-        w.amplitude.fill(sign * amplitude);
-        w.wavenumber = 2.0 * PI / ax.config().geometry.length;
+        w.amplitude
+            .fill(amplitude * (2.0 * PI * (m as f64 + 0.5) / 9.0).sin());
+        w.wavenumber = PI / ax.config().geometry.length;
     }
     d
 }
@@ -31,12 +28,11 @@ fn travelling_wave(ax: &Axoneme, amplitude: f64) -> DyneinForcing {
 #[test]
 fn mesh_convergence_of_tip_position_under_dynein_wave() {
     let mut tips = Vec::new();
-    for n in [10, 20, 40] {
+    for n in [10, 20, 40, 80] {
         let mut c = AxonemeConfig::paper();
         c.elements_per_microtubule = n;
         let mut ax = Axoneme::new(&c).unwrap();
-        // (5e-5 N/m puts the pushed doublets past their buckling load on the link foundation)
-        ax.set_dynein(&travelling_wave(&ax, 1e-5)).unwrap();
+        ax.set_dynein(&travelling_wave(&ax, 1e-4)).unwrap();
         let rep = ax
             .solve_static(0.0, 4, &NewtonParameters::default())
             .unwrap();
@@ -47,20 +43,34 @@ fn mesh_convergence_of_tip_position_under_dynein_wave() {
         );
         tips.push(tip);
     }
+    // The motors bend the axoneme by sliding against the nexin links: the tangent angle
+    // follows the motor force, θ ≈ F/(K ...), except in a base layer of width
+    // sqrt(ΣEI/K) ≈ 180 nm (tests/axoneme.rs, sliding-filament model) where it rises from 0.
+    // Elements of 700 to 88 nm do not resolve that layer well, and the tip converges at a
+    // steady order of about 1.7 (measured: 1.68 for 10-20-40 and 1.70 for 20-40-80) instead
+    // of the element's 2.
     let l = 7e-6;
-    assert!(tips[2].y.abs() > 1e-3 * l, "no deflection: {}", tips[2].y);
-    let d1 = (tips[0] - tips[1]).norm();
-    let d2 = (tips[1] - tips[2]).norm();
-    let order = (d1 / d2).log2();
-    let richardson =
-        (tips[2] - (tips[2] - tips[1]) / (2f64.powf(order) - 1.0) - tips[2]).norm() / l;
+    assert!(tips[3].y.abs() > 1e-3 * l, "no deflection: {}", tips[3].y);
+    let d: Vec<f64> = tips.windows(2).map(|w| (w[0] - w[1]).norm()).collect();
+    let orders = [(d[0] / d[1]).log2(), (d[1] / d[2]).log2()];
+    let richardson = d[2] / (2f64.powf(orders[1]) - 1.0) / l;
     println!(
-        "|tip10 - tip20| = {:.3e} L, |tip20 - tip40| = {:.3e} L, observed order {order:.2}, estimated error of n_B=40 {richardson:.2e} L",
-        d1 / l,
-        d2 / l
+        "|tip10 - tip20| = {:.3e} L, |tip20 - tip40| = {:.3e} L, |tip40 - tip80| = {:.3e} L, observed orders {:.2} and {:.2}, estimated error of n_B=80 {richardson:.2e} L",
+        d[0] / l,
+        d[1] / l,
+        d[2] / l,
+        orders[0],
+        orders[1]
     );
-    assert!(order > 1.7, "observed order {order}");
-    assert!(d2 < 0.05 * (tips[2] - Vector3::new(l, 0.0, 0.0)).norm());
+    assert!(
+        orders.iter().all(|p| *p > 1.6),
+        "observed orders {orders:?}"
+    );
+    assert!(
+        (orders[0] - orders[1]).abs() < 0.2,
+        "not in the asymptotic range: {orders:?}"
+    );
+    assert!(richardson < 1e-4, "n_B = 80 error {richardson} L");
 }
 
 /// The `beat` example's axoneme at `n` elements per microtubule: resistive-force drag
@@ -88,7 +98,7 @@ fn beat_tip_samples(
         })
         .collect();
     ax.set_centreline_loads(&loads).unwrap();
-    ax.set_dynein(&travelling_wave(&ax, 1e-5)).unwrap();
+    ax.set_dynein(&travelling_wave(&ax, 1e-4)).unwrap();
     ax.solve_static(0.0, 4, &NewtonParameters::default())
         .unwrap();
     let dt = 1.0 / 15.0 / steps_per_beat as f64;
@@ -103,27 +113,18 @@ fn beat_tip_samples(
     tips
 }
 
-/// The tip trajectory over one beat (the `beat` example: drag, travelling wave 1e-5 N/m, 15 Hz)
-/// at n_B = 10, 20, 40, sampled every 0.1 beat, BDF2 at a fixed 50 steps per beat.
+/// The tip trajectory over one beat (drag as in the `beat` example, the in-plane travelling
+/// wave of 1e-4 N/m, half a wavelength per length, 15 Hz) at n_B = 10, 20, 40, sampled every
+/// 0.1 beat, BDF2 at a fixed 50 steps per beat.
 ///
-/// Measured (release, one core, about 11 s): max |tip10 - tip20| = 2.62e-9 m (3.7e-4 L),
-/// max |tip20 - tip40| = 5.51e-10 m (7.9e-5 L), observed order 2.25, Richardson error of
-/// n_B = 40 1.46e-10 m (2.1e-5 L); the tip excursion is 1.47e-7 m.
+/// Measured (release, one core, about 16 s): max |tip10 - tip20| = 1.37e-8 m (2.0e-3 L),
+/// max |tip20 - tip40| = 3.9e-9 m (5.6e-4 L), observed order 1.81, Richardson error of
+/// n_B = 40 1.6e-9 m (2.2e-4 L); the tip excursion is 3.3e-7 m.
 ///
-/// Time-step error: against 100 steps per beat the 50-step tip differs by at most 1.6e-10 m at
-/// t = 0.1 beat (start-up) and 5e-11 m later, nearly the same at every n_B (1.6e-10, 1.3e-10,
-/// 1.2e-10 m at n_B = 10, 20, 40), so it cancels in the mesh differences: those change by at most
-/// 3.4e-11 m (10-20) and 1.2e-11 m (20-40, 2 % of 5.5e-10 m) between 50 and 100 steps per beat,
-/// and the observed order by 0.001.
-///
-/// Order: the two-node Timoshenko elements (with the residual bending flexibility correction)
-/// with lumped drag and mass and linearly interpolated link anchors give second-order nodal
-/// displacements, so the threshold is 2 (the static test sees 3.9 because it has no lumped
-/// drag). Beyond n_B = 40 the paper configuration stops converging (max |tip40 - tip80| =
-/// 2.0e-10 m, |tip80 - tip160| = 2.4e-10 m, the same in the static problem) as the element length
-/// reaches the link spacing (87.5 nm = L/80) and the membrane cell width (77 nm): with the
-/// membrane and sheath stiffnesses divided by 10 the 20-40-80 order is 2.0. Hence the mesh triple
-/// 10, 20, 40 and a Richardson bound a little above its estimate.
+/// Order: the two-node Timoshenko elements give second-order nodal displacements where the
+/// solution is smooth; the sliding-filament base layer of width sqrt(ΣEI/K) ≈ 180 nm is not
+/// resolved by these meshes, so the observed order is about 1.7 to 1.8 (the static test above
+/// sees 1.68 and 1.70 up to n_B = 80). Thresholds: order 1.7, Richardson bound 5e-4 L.
 #[test]
 fn mesh_convergence_of_tip_over_a_beat() {
     let l = 7e-6;
@@ -175,9 +176,9 @@ fn mesh_convergence_of_tip_over_a_beat() {
         e20_40 < e10_20,
         "no convergence: {e10_20:e} m then {e20_40:e} m"
     );
-    assert!(order > 2.0, "observed order {order}");
+    assert!(order > 1.7, "observed order {order}");
     assert!(
-        richardson < 5e-5 * l,
+        richardson < 5e-4 * l,
         "Richardson error of n_B = 40: {:e} L",
         richardson / l
     );

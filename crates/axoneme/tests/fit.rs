@@ -114,7 +114,9 @@ fn reduced_parameterisation_spreads_one_profile_over_the_pairs() {
     assert!(bad.forcing(11, L, OMEGA).is_err());
 }
 
-/// A beat given by shapes at equally spaced phases from `phase0`, linear in phase between.
+/// A beat given by shapes at an odd number n of equally spaced phases from `phase0`,
+/// trigonometric interpolation between (the Dirichlet kernel
+/// `D(x) = sin(n x/2)/(n sin(x/2))`): smooth in phase, exact at the samples.
 struct SampledBeat {
     phase0: f64,
     shapes: Vec<Vec<(f64, f64)>>,
@@ -123,17 +125,28 @@ struct SampledBeat {
 impl BeatTarget for SampledBeat {
     fn shape(&self, phase: f64, stations: usize) -> Vec<(f64, f64)> {
         let n = self.shapes.len();
-        let u = (phase - self.phase0).rem_euclid(2.0 * PI) / (2.0 * PI) * n as f64;
-        let (l, w) = (u.floor() as usize % n, u - u.floor());
-        let (a, b) = (&self.shapes[l], &self.shapes[(l + 1) % n]);
-        assert_eq!(a.len(), stations + 1);
-        a.iter()
-            .zip(b)
-            .map(|(p, q)| (p.0 + w * (q.0 - p.0), p.1 + w * (q.1 - p.1)))
-            .collect()
+        assert!(n % 2 == 1 && self.shapes[0].len() == stations + 1);
+        let mut out = vec![(0.0, 0.0); stations + 1];
+        for (l, shape) in self.shapes.iter().enumerate() {
+            let x = phase - self.phase0 - 2.0 * PI * l as f64 / n as f64;
+            let half = 0.5 * x;
+            let w = if half.sin().abs() < 1e-12 {
+                (n as f64 * half).cos() / half.cos()
+            } else {
+                (n as f64 * half).sin() / (n as f64 * half.sin())
+            };
+            for (o, p) in out.iter_mut().zip(shape) {
+                o.0 += w * p.0;
+                o.1 += w * p.1;
+            }
+        }
+        out
     }
 }
 
+/// Levenberg-Marquardt recovers the parameters of a beat simulated with them (20 steps per
+/// beat: at 10 the BDF2 steps of the larger motions split, which makes the cycle a
+/// non-smooth function of the parameters and stalls the fit near 5e-4 L).
 #[test]
 fn fit_recovers_the_parameters_of_a_simulated_beat() {
     let mut config = AxonemeConfig::paper();
@@ -141,13 +154,13 @@ fn fit_recovers_the_parameters_of_a_simulated_beat() {
     let setup = CycleSetup {
         config,
         angular_frequency: OMEGA,
-        steps_per_beat: 10,
-        transient_beats: 1,
+        steps_per_beat: 20,
+        transient_beats: 0,
         samples: 5,
         newton: NewtonParameters::default(),
     };
     let truth = BeatParameters {
-        knots: vec![3e-6, 1e-6],
+        knots: vec![9e-5, 3e-5],
         wavenumber: PI / L,
         phase_shift: 0.5,
     };
@@ -167,12 +180,13 @@ fn fit_recovers_the_parameters_of_a_simulated_beat() {
         "the target beat barely moves: {tip_sweep} m"
     );
     let start = BeatParameters {
-        knots: vec![2.2e-6, 1.5e-6],
+        knots: vec![6.6e-5, 4.5e-5],
         wavenumber: 0.7 * PI / L,
         phase_shift: 0.3,
     };
     let mut rms = Vec::new();
-    let report = fit::fit(&setup, &target, &start, &Drag, 10, 1e-9, &mut |p| {
+    let report = fit::fit(&setup, &target, &start, &Drag, 6, 1e-9, &mut |p| {
+        eprintln!("  iteration {}: RMS {:.3e} L", p.iteration, p.rms);
         rms.push(p.rms)
     })
     .unwrap();

@@ -40,11 +40,11 @@ fn dynein_work_matches_quadrature_and_update_moves_phase() {
     ax.set_dynein(&d).unwrap();
     ax.solve_static(0.0, 1, &NewtonParameters::default())
         .unwrap();
-    let before = ax.attachment_distances();
+    let before = ax.dynein_slidings();
     let (t, dt) = (0.0, 1e-3);
     let mut bdf = Bdf2::new(NewtonParameters::default()).unwrap();
     ax.step(&mut bdf, t, dt).unwrap();
-    let after = ax.attachment_distances();
+    let after = ax.dynein_slidings();
     let phi = 0.3;
     let (w, dw) = ax.dynein_work(&before, t, dt, phi).unwrap();
     // brute-force double integral over the stations and ξ

@@ -120,10 +120,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     std::fs::create_dir_all(&o.out)?;
     let start = Instant::now();
 
-    // Initial guess: uniform P of either sign at four wavenumbers, best phase origin each.
+    // Initial guess: uniform P at three amplitudes (a tangent angle of about 743 rad per N/m
+    // of P in the sliding-filament regime; uniform P beyond about 1.2e-3 N/m has no static
+    // equilibrium) and three wavenumbers, best phase origin each (the sign of P is a half-cycle
+    // shift of the phase).
     let mut guesses = Vec::new();
-    for k in [0.0, 0.5, 1.0, 1.5] {
-        for amplitude in [-1.5e-5, 1.5e-5] {
+    for k in [0.0, 0.5, 1.0] {
+        for amplitude in [3e-4, 6e-4, 9e-4] {
             guesses.push(BeatParameters {
                 knots: vec![amplitude; o.knots],
                 wavenumber: 2.0 * PI * k / length,
@@ -206,12 +209,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let unforced = fit::simulate_cycle(&setup, &DyneinForcing::off(nodes), &fluid)?;
     let (_, rms_straight) = fit::best_phase_shift(&unforced, &ObservedBeat, length, omega, 72);
+    let bound = ObservedBeat.linear_response_bound(setup.samples, nodes - 1);
     println!(
-        "reference: the straight, unforced cilium is {:.3} % of L away",
-        100.0 * rms_straight
+        "reference: the straight, unforced cilium is {:.3} % of L away; a response linear in eq. 12 cannot get below {:.3} % of L",
+        100.0 * rms_straight,
+        100.0 * bound
     );
 
-    write_dynein(&o, &forcing, p, &report, rms_straight, wall)?;
+    write_dynein(&o, &forcing, p, &report, (rms_straight, bound), wall)?;
     write_csv(&o, &report.cycle, length, omega, p.phase_shift)?;
     write_png(&o, &report.cycle, length, omega, p.phase_shift, report.rms)?;
     println!(
@@ -226,7 +231,7 @@ fn write_dynein(
     forcing: &DyneinForcing,
     p: &BeatParameters,
     report: &fit::FitReport,
-    rms_straight: f64,
+    (rms_straight, bound): (f64, f64),
     wall: f64,
 ) -> Result<(), Box<dyn std::error::Error>> {
     let mut t = String::new();
@@ -254,8 +259,13 @@ fn write_dynein(
     )?;
     writeln!(
         t,
-        "# stopped: {:?} (metachron_axoneme::fit::FitStop).",
+        "# stopped: {:?} (metachron_axoneme::fit::FitStop). A response linear in eq. 12 (no time",
         report.stop
+    )?;
+    writeln!(
+        t,
+        "# mean, one harmonic) cannot get below {:.3} % of L (ObservedBeat::linear_response_bound).",
+        100.0 * bound
     )?;
     writeln!(
         t,

@@ -147,7 +147,7 @@ impl Cilium {
         adapt: bool,
     ) -> Result<(), AxonemeError> {
         self.axoneme.set_centreline_loads(loads)?;
-        let before = self.axoneme.attachment_distances();
+        let before = self.axoneme.dynein_slidings();
         self.axoneme.step(&mut self.bdf2, time, h)?;
         let phi = self.axoneme.phase();
         let (work, _) = self.axoneme.dynein_work(&before, time, h, phi)?;

@@ -1,17 +1,24 @@
-//! The dynein force pair of eq. 12 acting between the A tubule of doublet m and the B tubule of
+//! The dynein motor of eq. 12 acting between the A tubule of doublet m and the B tubule of
 //! doublet m+1.
 //!
-//! The motors act along the filaments: a positive force `F` pushes doublet m+1 towards the
-//! tip and doublet m towards the base, along the common unit tangent
-//! `t = (t_m + t_{m+1}) / |t_m + t_{m+1}|` of the two beam elements that carry the attachment
-//! points. The pair is equal and opposite (no net force) and follows the filaments (a follower
-//! load), so its Jacobian, included in the tangent, is not symmetric.
+//! The motors slide doublet m+1 towards the tip relative to doublet m. The force `F` of a
+//! station is the force conjugate to the sliding δ of the nexin sliding link at the same
+//! station ([`super::sliding`]: the separation of the attachment points projected on the
+//! common axis `t` of the two cross-sections): the motor's energy is `-F δ`, so it does work
+//! `F Δδ` and its generalized force is `F ∇δ`. That is the pair of forces `±F t` on the two
+//! attachment points plus the couple `F t × d` (`d` the separation) carried through the
+//! motor's stalk into the cross-sections, which balances the pair's moment: the motor is an
+//! internal element and conserves angular momentum. Its forces therefore bend the axoneme by
+//! sliding the doublets against the nexin links (the sliding-filament mechanism), not by a
+//! net couple on the cross-section. The force follows the filaments (a follower load): its
+//! tangent `F ∇²δ` is included.
 
-use super::{Anchor, LocalMatrix, LocalVector, unit_and_projector};
-use nalgebra::Vector3;
+use super::Anchor;
+use super::sliding::{SlidingLink, SlidingMatrix, SlidingVector};
+use nalgebra::{Rotation3, Vector3};
 
 /// One dynein attachment station: anchors on doublets m (A tubule) and m+1 (B tubule), and the
-/// element end nodes defining each filament's tangent.
+/// element end nodes defining each filament's section.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DyneinPair {
     /// Attachment on doublet m: the anchor's two nodes are the element's ends (base, tip side).
@@ -27,67 +34,56 @@ pub struct DyneinPair {
 }
 
 impl DyneinPair {
-    /// The four node slots: doublet m's element ends, then doublet m+1's.
-    pub fn nodes(&self) -> [usize; 4] {
-        [
-            self.a.nodes[0],
-            self.a.nodes[1],
-            self.b.nodes[0],
-            self.b.nodes[1],
-        ]
+    /// The sliding measure the motor works on (no stiffness, no reference).
+    fn sliding(&self) -> SlidingLink {
+        SlidingLink {
+            a: self.a,
+            b: self.b,
+            stiffness: 0.0,
+            reference: 0.0,
+        }
     }
 
-    /// Internal force (minus the applied dynein force) for the force magnitude `force`
-    /// (internal units, pN), and its tangent.
+    /// The four node slots: doublet m's element ends, then doublet m+1's.
+    pub fn nodes(&self) -> [usize; 4] {
+        self.sliding().nodes()
+    }
+
+    /// Current sliding δ (internal units, µm, from the straight reference's separation along
+    /// the axis, which is zero for attachment points at the same arc length).
+    pub fn slide(&self, x: &[Vector3<f64>], r: &[Rotation3<f64>]) -> f64 {
+        self.sliding().sliding(x, r)
+    }
+
+    /// Internal force (minus the applied motor force) on the 24 DOFs `[x, φ]` of the four
+    /// nodes for the force magnitude `force` (internal units, pN), and its tangent.
     pub fn evaluate(
         &self,
         x: &[Vector3<f64>],
+        r: &[Rotation3<f64>],
         force: f64,
-        tangent: Option<&mut LocalMatrix>,
-    ) -> LocalVector {
-        let [a0, a1, b0, b1] = self.nodes();
-        let (ta, pa) = unit_and_projector(x[a1] - x[a0]);
-        let (tb, pb) = unit_and_projector(x[b1] - x[b0]);
-        let (t, pg) = unit_and_projector(ta + tb);
-        // internal force = -(applied force): applied is -F t on m, +F t on m+1.
-        let w = [
-            self.a.weights[0],
-            self.a.weights[1],
-            -self.b.weights[0],
-            -self.b.weights[1],
-        ];
-        let mut f = LocalVector::zeros();
-        for (p, wp) in w.iter().enumerate() {
-            f.fixed_rows_mut::<3>(3 * p).copy_from(&(t * (force * wp)));
-        }
-        if let Some(k) = tangent {
-            // dt/dx for the four nodes.
-            let dta = pg * pa;
-            let dtb = pg * pb;
-            let dt = [-dta, dta, -dtb, dtb];
-            for (p, wp) in w.iter().enumerate() {
-                for (q, dq) in dt.iter().enumerate() {
-                    k.fixed_view_mut::<3, 3>(3 * p, 3 * q)
-                        .copy_from(&(dq * (force * wp)));
-                }
-            }
-        }
-        f
+        tangent: Option<&mut SlidingMatrix>,
+    ) -> SlidingVector {
+        self.sliding().generalized(x, r, -force, 0.0, tangent)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::rotation::exp;
 
-    #[test]
-    fn tangent_matches_finite_differences() {
-        let mut x = vec![
+    fn state() -> (Vec<Vector3<f64>>, Vec<Rotation3<f64>>, DyneinPair) {
+        let x = vec![
             Vector3::new(0.0, 0.0, 0.0),
             Vector3::new(0.35, 0.01, -0.02),
             Vector3::new(0.01, 0.058, 0.003),
             Vector3::new(0.36, 0.07, -0.01),
         ];
+        let r = [0.1, -0.2, 0.15, 0.3]
+            .iter()
+            .map(|a| exp(&Vector3::new(0.5 * a, -a, 0.7 * a)))
+            .collect();
         let d = DyneinPair {
             a: Anchor::between(0, 1, 0.3),
             b: Anchor::between(2, 3, 0.3),
@@ -95,25 +91,68 @@ mod tests {
             arc_length: 0.1,
             tributary_length: 0.0875,
         };
-        let mut k = LocalMatrix::zeros();
-        d.evaluate(&x, 1.7, Some(&mut k));
-        let h = 1e-7;
+        (x, r, d)
+    }
+
+    #[test]
+    fn tangent_matches_finite_differences() {
+        let (mut x, mut r, d) = state();
+        let mut k = SlidingMatrix::zeros();
+        d.evaluate(&x, &r, 1.7, Some(&mut k));
+        let h = 1e-6;
         let mut worst: f64 = 0.0;
-        for col in 0..12 {
-            let (node, c) = (col / 3, col % 3);
-            let x0 = x[node];
-            x[node][c] += h;
-            let fp = d.evaluate(&x, 1.7, None);
-            x[node] = x0;
-            x[node][c] -= h;
-            let fm = d.evaluate(&x, 1.7, None);
-            x[node] = x0;
-            worst = worst.max(((fp - fm) / (2.0 * h) - k.column(col)).amax());
+        for col in 0..24 {
+            let (node, c) = (col / 6, col % 6);
+            let mut fd = [SlidingVector::zeros(), SlidingVector::zeros()];
+            for (i, sign) in [1.0, -1.0].iter().enumerate() {
+                let (x0, r0) = (x[node], r[node]);
+                if c < 3 {
+                    x[node][c] += sign * h;
+                } else {
+                    let mut w = Vector3::zeros();
+                    w[c - 3] = sign * h;
+                    r[node] = exp(&w) * r0;
+                }
+                fd[i] = d.evaluate(&x, &r, 1.7, None);
+                x[node] = x0;
+                r[node] = r0;
+            }
+            worst = worst.max(((fd[0] - fd[1]) / (2.0 * h) - k.column(col)).amax());
         }
         assert!(
             worst < 1e-6 * k.amax(),
             "tangent error {worst:e} of {:e}",
             k.amax()
+        );
+    }
+
+    /// The motor is internal: its forces sum to zero and their moments (forces about the
+    /// origin plus the applied couples) cancel; it does work `F Δδ`.
+    #[test]
+    fn motor_conserves_momentum_and_works_on_the_sliding() {
+        let (x, r, d) = state();
+        let force = 1.7;
+        let f = -d.evaluate(&x, &r, force, None); // applied generalized force
+        let nodes = d.nodes();
+        let (mut total, mut moment) = (Vector3::zeros(), Vector3::zeros());
+        for (p, n) in nodes.iter().enumerate() {
+            let fp: Vector3<f64> = f.fixed_rows::<3>(6 * p).into();
+            let mp: Vector3<f64> = f.fixed_rows::<3>(6 * p + 3).into();
+            total += fp;
+            moment += x[*n].cross(&fp) + mp;
+        }
+        assert!(total.norm() < 1e-12 * force, "net force {total}");
+        assert!(moment.norm() < 1e-12 * force, "net moment {moment}");
+        // virtual work of a small motion = F dδ
+        let mut x2 = x.clone();
+        let dx = Vector3::new(1e-7, -2e-7, 0.5e-7);
+        x2[3] += dx;
+        let work = f.fixed_rows::<3>(18).dot(&dx);
+        let dslide = d.slide(&x2, &r) - d.slide(&x, &r);
+        assert!(
+            (work - force * dslide).abs() < 1e-6 * work.abs(),
+            "{work} vs {}",
+            force * dslide
         );
     }
 }

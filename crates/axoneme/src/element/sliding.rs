@@ -107,8 +107,24 @@ impl SlidingLink {
         r: &[Rotation3<f64>],
         tangent: Option<&mut SlidingMatrix>,
     ) -> SlidingVector {
+        let delta = self.sliding(x, r);
+        self.generalized(x, r, self.stiffness * delta, self.stiffness, tangent)
+    }
+
+    /// Internal force `σ ∇δ` and tangent `κ ∇δ ∇δᵀ + σ ∇²δ` of an element whose energy
+    /// depends on the sliding δ alone, with `σ = dE/dδ` and `κ = d²E/dδ²` at the current
+    /// state: the spring (`σ = kδ`, `κ = k`) and the dynein motor of prescribed force `F`
+    /// (`E = -F δ`: `σ = -F`, `κ = 0`), whose pair of forces `±F t` and the couple that
+    /// balances their moment conserve angular momentum.
+    pub fn generalized(
+        &self,
+        x: &[Vector3<f64>],
+        r: &[Rotation3<f64>],
+        sigma: f64,
+        kappa: f64,
+        tangent: Option<&mut SlidingMatrix>,
+    ) -> SlidingVector {
         let geo = self.geometry(x, r);
-        let delta = geo.d.dot(&geo.t) - self.reference;
         let w = self.weights();
         let s = [-w[0], -w[1], w[2], w[3]];
         // gradient of δ: translations s_p t, spins (∂t/∂φ_p)ᵀ d
@@ -118,13 +134,12 @@ impl SlidingLink {
             g.fixed_rows_mut::<3>(6 * p + 3)
                 .copy_from(&(geo.dt[p].transpose() * geo.d));
         }
-        let k = self.stiffness;
         if let Some(kk) = tangent {
-            *kk = g * g.transpose() * k;
+            *kk = g * g.transpose() * kappa;
             // first-order geometric part: ∂(s_p t)/∂φ_q and its transpose
             for (p, sp) in s.iter().enumerate() {
                 for q in 0..4 {
-                    let blk = geo.dt[q] * (sp * k * delta);
+                    let blk = geo.dt[q] * (sp * sigma);
                     let mut v = kk.fixed_view_mut::<3, 3>(6 * p, 6 * q + 3);
                     v += blk;
                     let mut vt = kk.fixed_view_mut::<3, 3>(6 * q + 3, 6 * p);
@@ -147,14 +162,14 @@ impl SlidingLink {
                     let gm = self.spin_gradient(&rr, &geo.d);
                     rr[q] = r0;
                     for p in 0..4 {
-                        let col = (gp[p] - gm[p]) * (k * delta / (2.0 * h));
+                        let col = (gp[p] - gm[p]) * (sigma / (2.0 * h));
                         let mut v = kk.fixed_view_mut::<3, 1>(6 * p + 3, 6 * q + 3 + c);
                         v += col;
                     }
                 }
             }
         }
-        g * (k * delta)
+        g * sigma
     }
 }
 
