@@ -54,6 +54,29 @@ pub struct Integration {
     pub newton: NewtonParameters,
 }
 
+/// Start values of the inputs: what the FMU sees when it runs alone (section `[inputs]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InputDefaults {
+    /// Isotropic drag per unit length ζ (N·s/m²) giving the start values of `R`: ζ Δs on the
+    /// diagonal of every station (half at the tip, none at the clamped base). Without any
+    /// drag the fitted beat has no static path to follow at some phases and the steps are
+    /// rejected; a fluid FMU overwrites `R` every step.
+    pub drag_per_length: f64,
+}
+
+impl InputDefaults {
+    /// Start value of `R[node, a, b]` (1-based node `j` is `node + 1`) for `nodes` stations
+    /// over the length `length` (m).
+    fn resistance(&self, node: usize, a: usize, b: usize, nodes: usize, length: f64) -> f64 {
+        if a != b || node == 0 {
+            return 0.0;
+        }
+        let ds = length / (nodes - 1) as f64;
+        self.drag_per_length * if node + 1 == nodes { 0.5 * ds } else { ds }
+    }
+}
+
 /// `resources/config.toml` of the axoneme FMU (unknown keys are errors).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -66,6 +89,8 @@ pub struct Config {
     pub axoneme: AxonemeConfig,
     /// Dynein forcing, eq. 12 (the same for every cilium, shifted by its phase).
     pub dynein: DyneinForcing,
+    /// Start values of the inputs.
+    pub inputs: InputDefaults,
     /// Newton settings.
     pub integration: Integration,
 }
@@ -349,6 +374,13 @@ impl FmuModel for AxonemeFmu {
             |slot| match slot.field {
                 BASE if slot.index == 1 => slot.cilium as f64 * c.row.spacing,
                 PHI => slot.cilium as f64 * c.row.phase_lag,
+                R => c.inputs.resistance(
+                    slot.index / 9,
+                    slot.index % 9 / 3,
+                    slot.index % 3,
+                    c.axoneme.elements_per_microtubule + 1,
+                    c.axoneme.geometry.length,
+                ),
                 _ => 0.0,
             },
             |_| Vec::new(),
@@ -387,7 +419,18 @@ impl FmuModel for AxonemeFmu {
             adapt: false,
             cilia,
             frest: vec![vec![[0.0; 3]; nodes]; n],
-            resistance: vec![vec![[0.0; 9]; nodes]; n],
+            resistance: vec![
+                (0..nodes)
+                    .map(|j| std::array::from_fn(|k| c.inputs.resistance(
+                        j,
+                        k / 3,
+                        k % 3,
+                        nodes,
+                        c.axoneme.geometry.length
+                    )))
+                    .collect();
+                n
+            ],
             stale: true,
         })
     }
