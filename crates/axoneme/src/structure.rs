@@ -174,6 +174,10 @@ pub struct Structure {
     beams: Vec<Beam>,
     planar_beams: Vec<PlanarBeam>,
     dyneins: Vec<DyneinPair>,
+    /// For each sliding link, the dynein station with the same anchors (evaluated together).
+    link_motor: Vec<Option<usize>>,
+    /// Whether each dynein station is evaluated with its sliding link (`link_motor`).
+    motor_paired: Vec<bool>,
     pub(crate) drive: Vec<StationDrive>,
     pub(crate) drive_frequency: f64,
     loads: Vec<NodalLoad>,
@@ -209,6 +213,8 @@ impl Structure {
             beams: Vec::new(),
             planar_beams: Vec::new(),
             dyneins: Vec::new(),
+            link_motor: Vec::new(),
+            motor_paired: Vec::new(),
             drive: Vec::new(),
             drive_frequency: 0.0,
             loads: Vec::new(),
@@ -356,6 +362,7 @@ impl Structure {
         };
         l.reference = l.sliding(&self.x, &self.r);
         self.sliding.push(l);
+        self.link_motor.push(None);
         self.invalidate();
         Ok(self.sliding.len() - 1)
     }
@@ -413,6 +420,16 @@ impl Structure {
     }
 
     pub(crate) fn add_dynein(&mut self, pair: DyneinPair) -> usize {
+        // a sliding link on the same anchors measures the same δ: evaluate both at once
+        let link = (0..self.sliding.len()).rev().find(|&j| {
+            self.link_motor[j].is_none()
+                && self.sliding[j].a == pair.a
+                && self.sliding[j].b == pair.b
+        });
+        if let Some(j) = link {
+            self.link_motor[j] = Some(self.dyneins.len());
+        }
+        self.motor_paired.push(link.is_some());
         self.dyneins.push(pair);
         self.drive.push(StationDrive {
             amplitude: 0.0,
@@ -629,8 +646,20 @@ impl Structure {
             let slots = self.slots_translational(s.nodes());
             visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
         }
-        for l in &self.sliding {
-            let f = l.evaluate(&self.x, &self.r, tangent.then_some(&mut k24));
+        for (l, motor) in self.sliding.iter().zip(&self.link_motor) {
+            let f = match motor {
+                Some(i) => {
+                    let force = self.dynein_force(&self.dyneins[*i], &self.drive[*i], t);
+                    let k = l.stiffness;
+                    l.generalized(
+                        &self.x,
+                        &self.r,
+                        |delta| (k * delta - force, k),
+                        tangent.then_some(&mut k24),
+                    )
+                }
+                None => l.evaluate(&self.x, &self.r, tangent.then_some(&mut k24)),
+            };
             let slots = self.slots_frame4(l.nodes());
             visit(&slots, f.as_slice(), tangent.then_some(k24.as_slice()));
         }
@@ -645,7 +674,13 @@ impl Structure {
             let slots = self.slots_frame(b.nodes);
             visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
         }
-        for (d, drive) in self.dyneins.iter().zip(&self.drive) {
+        for ((d, drive), _) in self
+            .dyneins
+            .iter()
+            .zip(&self.drive)
+            .zip(&self.motor_paired)
+            .filter(|(_, p)| !**p)
+        {
             let force = self.dynein_force(d, drive, t);
             let f = d.evaluate(&self.x, &self.r, force, tangent.then_some(&mut k24));
             let slots = self.slots_frame4(d.nodes());

@@ -35,7 +35,7 @@ pub struct DyneinPair {
 
 impl DyneinPair {
     /// The sliding measure the motor works on (no stiffness, no reference).
-    fn sliding(&self) -> SlidingLink {
+    pub(crate) fn sliding(&self) -> SlidingLink {
         SlidingLink {
             a: self.a,
             b: self.b,
@@ -64,7 +64,7 @@ impl DyneinPair {
         force: f64,
         tangent: Option<&mut SlidingMatrix>,
     ) -> SlidingVector {
-        self.sliding().generalized(x, r, -force, 0.0, tangent)
+        self.sliding().generalized(x, r, |_| (-force, 0.0), tangent)
     }
 }
 
@@ -124,6 +124,28 @@ mod tests {
             "tangent error {worst:e} of {:e}",
             k.amax()
         );
+    }
+
+    /// Spring and motor on the same anchors evaluated at once (as the structure does) equal
+    /// the sum of the two, force and tangent.
+    #[test]
+    fn spring_and_motor_together_equal_their_sum() {
+        let (x, r, d) = state();
+        let link = SlidingLink {
+            stiffness: 2e3,
+            reference: -0.01,
+            ..d.sliding()
+        };
+        let (mut k1, mut k2, mut k12) = (
+            SlidingMatrix::zeros(),
+            SlidingMatrix::zeros(),
+            SlidingMatrix::zeros(),
+        );
+        let f1 = link.evaluate(&x, &r, Some(&mut k1));
+        let f2 = d.evaluate(&x, &r, 1.7, Some(&mut k2));
+        let f12 = link.generalized(&x, &r, |delta| (2e3 * delta - 1.7, 2e3), Some(&mut k12));
+        assert!((f12 - f1 - f2).amax() < 1e-12 * f1.amax());
+        assert!((k12 - k1 - k2).amax() < 1e-12 * k1.amax());
     }
 
     /// The motor is internal: its forces sum to zero and their moments (forces about the

@@ -107,24 +107,24 @@ impl SlidingLink {
         r: &[Rotation3<f64>],
         tangent: Option<&mut SlidingMatrix>,
     ) -> SlidingVector {
-        let delta = self.sliding(x, r);
-        self.generalized(x, r, self.stiffness * delta, self.stiffness, tangent)
+        let k = self.stiffness;
+        self.generalized(x, r, |delta| (k * delta, k), tangent)
     }
 
     /// Internal force `σ ∇δ` and tangent `κ ∇δ ∇δᵀ + σ ∇²δ` of an element whose energy
-    /// depends on the sliding δ alone, with `σ = dE/dδ` and `κ = d²E/dδ²` at the current
-    /// state: the spring (`σ = kδ`, `κ = k`) and the dynein motor of prescribed force `F`
-    /// (`E = -F δ`: `σ = -F`, `κ = 0`), whose pair of forces `±F t` and the couple that
-    /// balances their moment conserve angular momentum.
+    /// depends on the sliding δ alone, with `(σ, κ) = law(δ - δ₀)` its first and second
+    /// derivatives: the spring (`σ = kδ`, `κ = k`), the dynein motor of prescribed force `F`
+    /// (`E = -F δ`: `σ = -F`, `κ = 0`; its pair of forces `±F t` and the couple that balances
+    /// their moment conserve angular momentum), or both at one station (`σ = kδ - F`).
     pub fn generalized(
         &self,
         x: &[Vector3<f64>],
         r: &[Rotation3<f64>],
-        sigma: f64,
-        kappa: f64,
+        law: impl Fn(f64) -> (f64, f64),
         tangent: Option<&mut SlidingMatrix>,
     ) -> SlidingVector {
         let geo = self.geometry(x, r);
+        let (sigma, kappa) = law(geo.d.dot(&geo.t) - self.reference);
         let w = self.weights();
         let s = [-w[0], -w[1], w[2], w[3]];
         // gradient of δ: translations s_p t, spins (∂t/∂φ_p)ᵀ d
