@@ -5,9 +5,11 @@
 //!
 //! `W(φ) = ∫₀¹ ∫₀ᴸ p(s) cos(k s - ω(tⁿ + ξΔt) + φ_m + φ) [dⁿ⁺¹(s) - dⁿ(s)] ξ ds dξ`,
 //!
-//! summed over the nine doublet pairs m, with `d = |x₂ - x₁|` the distance between the pair's
-//! attachment points (the paper's bracket; `t^n + ξ t^{n+1}` in the printed formula is read as
-//! `tⁿ + ξΔt`). The arc-length integral is the sum over the link stations with their tributary
+//! summed over the nine doublet pairs m. The paper's bracket `|x₂ - x₁|` between the pair's
+//! attachment points is read as their separation along the filaments, the sliding δ the
+//! motor force works on ([`crate::element::dynein`]), so that W is the motor work exactly
+//! (the straight-line distance changes only at second order under sliding). `t^n + ξ t^{n+1}`
+//! in the printed formula is read as `tⁿ + ξΔt`. The arc-length integral is the sum over the link stations with their tributary
 //! lengths; the `ξ` integral is evaluated exactly (W is `α cos φ - β sin φ`). The paper's update
 //! `φⁿ⁺¹ = ½ (φ W' - 2W)/(φ W' - W) φ` minimises a W assumed quadratic in φ and leaves φ
 //! unchanged where `W' = 0`.

@@ -1,5 +1,6 @@
 //! Finite elements of the axoneme: axial springs (eq. 4), the planar total-Lagrangian
-//! Timoshenko beam of Appendix A, its consistent 3D extension, and the dynein force pair (eq. 12).
+//! Timoshenko beam of Appendix A, its consistent 3D extension, and the dynein motor (eq. 12),
+//! the force conjugate to the sliding of the nexin link.
 //!
 //! Every element works on at most 12 local degrees of freedom and returns its internal force
 //! vector and tangent (Jacobian, eq. 8) in internal units (see [`crate::units`]).
