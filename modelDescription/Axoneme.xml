@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Axoneme" guid="{76a231f6-c1e2-582f-a6d4-827bb6939a43}" description="Row of 1 9+2 axonemes (21 centreline nodes each: 11 microtubule beams, nexin links, spokes, membrane) clamped at the epithelium and driven by dynein forces; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Axoneme" guid="{ca1984f5-3be6-5ba8-a294-124c92e7daf9}" description="Row of 1 9+2 axonemes (21 centreline nodes each: 11 microtubule beams, nexin links, spokes, membrane) clamped at the epithelium and driven by dynein forces; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Axoneme" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -172,7 +172,7 @@
     <!-- index 76 -->
     <ScalarVariable name="cilium[1].R[1,3,3]" valueReference="75" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="cilium[1].R[2,1,1]" valueReference="76" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[2,1,1]" valueReference="76" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="cilium[1].R[2,1,2]" valueReference="77" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 79 -->
@@ -180,7 +180,7 @@
     <!-- index 80 -->
     <ScalarVariable name="cilium[1].R[2,2,1]" valueReference="79" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="cilium[1].R[2,2,2]" valueReference="80" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[2,2,2]" valueReference="80" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="cilium[1].R[2,2,3]" valueReference="81" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 83 -->
@@ -188,9 +188,9 @@
     <!-- index 84 -->
     <ScalarVariable name="cilium[1].R[2,3,2]" valueReference="83" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="cilium[1].R[2,3,3]" valueReference="84" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[2,3,3]" valueReference="84" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="cilium[1].R[3,1,1]" valueReference="85" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[3,1,1]" valueReference="85" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="cilium[1].R[3,1,2]" valueReference="86" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 88 -->
@@ -198,7 +198,7 @@
     <!-- index 89 -->
     <ScalarVariable name="cilium[1].R[3,2,1]" valueReference="88" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="cilium[1].R[3,2,2]" valueReference="89" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[3,2,2]" valueReference="89" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="cilium[1].R[3,2,3]" valueReference="90" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 92 -->
@@ -206,9 +206,9 @@
     <!-- index 93 -->
     <ScalarVariable name="cilium[1].R[3,3,2]" valueReference="92" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="cilium[1].R[3,3,3]" valueReference="93" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[3,3,3]" valueReference="93" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="cilium[1].R[4,1,1]" valueReference="94" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[4,1,1]" valueReference="94" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="cilium[1].R[4,1,2]" valueReference="95" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 97 -->
@@ -216,7 +216,7 @@
     <!-- index 98 -->
     <ScalarVariable name="cilium[1].R[4,2,1]" valueReference="97" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="cilium[1].R[4,2,2]" valueReference="98" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[4,2,2]" valueReference="98" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="cilium[1].R[4,2,3]" valueReference="99" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 101 -->
@@ -224,9 +224,9 @@
     <!-- index 102 -->
     <ScalarVariable name="cilium[1].R[4,3,2]" valueReference="101" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="cilium[1].R[4,3,3]" valueReference="102" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[4,3,3]" valueReference="102" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="cilium[1].R[5,1,1]" valueReference="103" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[5,1,1]" valueReference="103" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="cilium[1].R[5,1,2]" valueReference="104" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 106 -->
@@ -234,7 +234,7 @@
     <!-- index 107 -->
     <ScalarVariable name="cilium[1].R[5,2,1]" valueReference="106" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="cilium[1].R[5,2,2]" valueReference="107" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[5,2,2]" valueReference="107" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="cilium[1].R[5,2,3]" valueReference="108" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 110 -->
@@ -242,9 +242,9 @@
     <!-- index 111 -->
     <ScalarVariable name="cilium[1].R[5,3,2]" valueReference="110" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="cilium[1].R[5,3,3]" valueReference="111" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[5,3,3]" valueReference="111" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="cilium[1].R[6,1,1]" valueReference="112" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[6,1,1]" valueReference="112" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="cilium[1].R[6,1,2]" valueReference="113" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 115 -->
@@ -252,7 +252,7 @@
     <!-- index 116 -->
     <ScalarVariable name="cilium[1].R[6,2,1]" valueReference="115" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="cilium[1].R[6,2,2]" valueReference="116" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[6,2,2]" valueReference="116" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 118 -->
     <ScalarVariable name="cilium[1].R[6,2,3]" valueReference="117" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 119 -->
@@ -260,9 +260,9 @@
     <!-- index 120 -->
     <ScalarVariable name="cilium[1].R[6,3,2]" valueReference="119" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="cilium[1].R[6,3,3]" valueReference="120" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[6,3,3]" valueReference="120" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="cilium[1].R[7,1,1]" valueReference="121" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[7,1,1]" valueReference="121" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 123 -->
     <ScalarVariable name="cilium[1].R[7,1,2]" valueReference="122" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 124 -->
@@ -270,7 +270,7 @@
     <!-- index 125 -->
     <ScalarVariable name="cilium[1].R[7,2,1]" valueReference="124" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="cilium[1].R[7,2,2]" valueReference="125" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[7,2,2]" valueReference="125" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 127 -->
     <ScalarVariable name="cilium[1].R[7,2,3]" valueReference="126" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 128 -->
@@ -278,9 +278,9 @@
     <!-- index 129 -->
     <ScalarVariable name="cilium[1].R[7,3,2]" valueReference="128" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="cilium[1].R[7,3,3]" valueReference="129" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[7,3,3]" valueReference="129" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="cilium[1].R[8,1,1]" valueReference="130" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[8,1,1]" valueReference="130" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 132 -->
     <ScalarVariable name="cilium[1].R[8,1,2]" valueReference="131" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 133 -->
@@ -288,7 +288,7 @@
     <!-- index 134 -->
     <ScalarVariable name="cilium[1].R[8,2,1]" valueReference="133" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="cilium[1].R[8,2,2]" valueReference="134" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[8,2,2]" valueReference="134" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 136 -->
     <ScalarVariable name="cilium[1].R[8,2,3]" valueReference="135" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 137 -->
@@ -296,9 +296,9 @@
     <!-- index 138 -->
     <ScalarVariable name="cilium[1].R[8,3,2]" valueReference="137" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="cilium[1].R[8,3,3]" valueReference="138" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[8,3,3]" valueReference="138" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="cilium[1].R[9,1,1]" valueReference="139" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[9,1,1]" valueReference="139" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 141 -->
     <ScalarVariable name="cilium[1].R[9,1,2]" valueReference="140" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 142 -->
@@ -306,7 +306,7 @@
     <!-- index 143 -->
     <ScalarVariable name="cilium[1].R[9,2,1]" valueReference="142" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="cilium[1].R[9,2,2]" valueReference="143" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[9,2,2]" valueReference="143" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 145 -->
     <ScalarVariable name="cilium[1].R[9,2,3]" valueReference="144" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 146 -->
@@ -314,9 +314,9 @@
     <!-- index 147 -->
     <ScalarVariable name="cilium[1].R[9,3,2]" valueReference="146" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="cilium[1].R[9,3,3]" valueReference="147" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[9,3,3]" valueReference="147" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="cilium[1].R[10,1,1]" valueReference="148" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[10,1,1]" valueReference="148" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 150 -->
     <ScalarVariable name="cilium[1].R[10,1,2]" valueReference="149" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 151 -->
@@ -324,7 +324,7 @@
     <!-- index 152 -->
     <ScalarVariable name="cilium[1].R[10,2,1]" valueReference="151" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="cilium[1].R[10,2,2]" valueReference="152" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[10,2,2]" valueReference="152" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 154 -->
     <ScalarVariable name="cilium[1].R[10,2,3]" valueReference="153" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 155 -->
@@ -332,9 +332,9 @@
     <!-- index 156 -->
     <ScalarVariable name="cilium[1].R[10,3,2]" valueReference="155" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="cilium[1].R[10,3,3]" valueReference="156" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[10,3,3]" valueReference="156" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="cilium[1].R[11,1,1]" valueReference="157" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[11,1,1]" valueReference="157" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 159 -->
     <ScalarVariable name="cilium[1].R[11,1,2]" valueReference="158" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 160 -->
@@ -342,7 +342,7 @@
     <!-- index 161 -->
     <ScalarVariable name="cilium[1].R[11,2,1]" valueReference="160" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="cilium[1].R[11,2,2]" valueReference="161" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[11,2,2]" valueReference="161" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 163 -->
     <ScalarVariable name="cilium[1].R[11,2,3]" valueReference="162" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 164 -->
@@ -350,9 +350,9 @@
     <!-- index 165 -->
     <ScalarVariable name="cilium[1].R[11,3,2]" valueReference="164" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="cilium[1].R[11,3,3]" valueReference="165" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[11,3,3]" valueReference="165" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="cilium[1].R[12,1,1]" valueReference="166" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[12,1,1]" valueReference="166" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 168 -->
     <ScalarVariable name="cilium[1].R[12,1,2]" valueReference="167" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 169 -->
@@ -360,7 +360,7 @@
     <!-- index 170 -->
     <ScalarVariable name="cilium[1].R[12,2,1]" valueReference="169" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="cilium[1].R[12,2,2]" valueReference="170" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[12,2,2]" valueReference="170" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 172 -->
     <ScalarVariable name="cilium[1].R[12,2,3]" valueReference="171" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 173 -->
@@ -368,9 +368,9 @@
     <!-- index 174 -->
     <ScalarVariable name="cilium[1].R[12,3,2]" valueReference="173" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="cilium[1].R[12,3,3]" valueReference="174" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[12,3,3]" valueReference="174" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="cilium[1].R[13,1,1]" valueReference="175" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[13,1,1]" valueReference="175" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 177 -->
     <ScalarVariable name="cilium[1].R[13,1,2]" valueReference="176" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 178 -->
@@ -378,7 +378,7 @@
     <!-- index 179 -->
     <ScalarVariable name="cilium[1].R[13,2,1]" valueReference="178" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="cilium[1].R[13,2,2]" valueReference="179" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[13,2,2]" valueReference="179" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 181 -->
     <ScalarVariable name="cilium[1].R[13,2,3]" valueReference="180" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 182 -->
@@ -386,9 +386,9 @@
     <!-- index 183 -->
     <ScalarVariable name="cilium[1].R[13,3,2]" valueReference="182" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="cilium[1].R[13,3,3]" valueReference="183" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[13,3,3]" valueReference="183" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="cilium[1].R[14,1,1]" valueReference="184" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[14,1,1]" valueReference="184" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 186 -->
     <ScalarVariable name="cilium[1].R[14,1,2]" valueReference="185" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 187 -->
@@ -396,7 +396,7 @@
     <!-- index 188 -->
     <ScalarVariable name="cilium[1].R[14,2,1]" valueReference="187" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="cilium[1].R[14,2,2]" valueReference="188" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[14,2,2]" valueReference="188" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 190 -->
     <ScalarVariable name="cilium[1].R[14,2,3]" valueReference="189" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 191 -->
@@ -404,9 +404,9 @@
     <!-- index 192 -->
     <ScalarVariable name="cilium[1].R[14,3,2]" valueReference="191" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="cilium[1].R[14,3,3]" valueReference="192" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[14,3,3]" valueReference="192" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="cilium[1].R[15,1,1]" valueReference="193" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[15,1,1]" valueReference="193" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 195 -->
     <ScalarVariable name="cilium[1].R[15,1,2]" valueReference="194" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 196 -->
@@ -414,7 +414,7 @@
     <!-- index 197 -->
     <ScalarVariable name="cilium[1].R[15,2,1]" valueReference="196" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="cilium[1].R[15,2,2]" valueReference="197" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[15,2,2]" valueReference="197" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 199 -->
     <ScalarVariable name="cilium[1].R[15,2,3]" valueReference="198" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 200 -->
@@ -422,9 +422,9 @@
     <!-- index 201 -->
     <ScalarVariable name="cilium[1].R[15,3,2]" valueReference="200" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="cilium[1].R[15,3,3]" valueReference="201" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[15,3,3]" valueReference="201" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="cilium[1].R[16,1,1]" valueReference="202" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[16,1,1]" valueReference="202" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 204 -->
     <ScalarVariable name="cilium[1].R[16,1,2]" valueReference="203" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 205 -->
@@ -432,7 +432,7 @@
     <!-- index 206 -->
     <ScalarVariable name="cilium[1].R[16,2,1]" valueReference="205" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="cilium[1].R[16,2,2]" valueReference="206" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[16,2,2]" valueReference="206" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 208 -->
     <ScalarVariable name="cilium[1].R[16,2,3]" valueReference="207" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 209 -->
@@ -440,9 +440,9 @@
     <!-- index 210 -->
     <ScalarVariable name="cilium[1].R[16,3,2]" valueReference="209" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="cilium[1].R[16,3,3]" valueReference="210" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[16,3,3]" valueReference="210" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="cilium[1].R[17,1,1]" valueReference="211" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[17,1,1]" valueReference="211" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 213 -->
     <ScalarVariable name="cilium[1].R[17,1,2]" valueReference="212" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 214 -->
@@ -450,7 +450,7 @@
     <!-- index 215 -->
     <ScalarVariable name="cilium[1].R[17,2,1]" valueReference="214" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="cilium[1].R[17,2,2]" valueReference="215" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[17,2,2]" valueReference="215" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 217 -->
     <ScalarVariable name="cilium[1].R[17,2,3]" valueReference="216" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 218 -->
@@ -458,9 +458,9 @@
     <!-- index 219 -->
     <ScalarVariable name="cilium[1].R[17,3,2]" valueReference="218" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="cilium[1].R[17,3,3]" valueReference="219" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[17,3,3]" valueReference="219" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="cilium[1].R[18,1,1]" valueReference="220" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[18,1,1]" valueReference="220" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 222 -->
     <ScalarVariable name="cilium[1].R[18,1,2]" valueReference="221" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 223 -->
@@ -468,7 +468,7 @@
     <!-- index 224 -->
     <ScalarVariable name="cilium[1].R[18,2,1]" valueReference="223" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="cilium[1].R[18,2,2]" valueReference="224" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[18,2,2]" valueReference="224" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 226 -->
     <ScalarVariable name="cilium[1].R[18,2,3]" valueReference="225" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 227 -->
@@ -476,9 +476,9 @@
     <!-- index 228 -->
     <ScalarVariable name="cilium[1].R[18,3,2]" valueReference="227" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="cilium[1].R[18,3,3]" valueReference="228" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[18,3,3]" valueReference="228" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="cilium[1].R[19,1,1]" valueReference="229" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[19,1,1]" valueReference="229" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 231 -->
     <ScalarVariable name="cilium[1].R[19,1,2]" valueReference="230" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 232 -->
@@ -486,7 +486,7 @@
     <!-- index 233 -->
     <ScalarVariable name="cilium[1].R[19,2,1]" valueReference="232" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="cilium[1].R[19,2,2]" valueReference="233" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[19,2,2]" valueReference="233" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 235 -->
     <ScalarVariable name="cilium[1].R[19,2,3]" valueReference="234" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 236 -->
@@ -494,9 +494,9 @@
     <!-- index 237 -->
     <ScalarVariable name="cilium[1].R[19,3,2]" valueReference="236" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 238 -->
-    <ScalarVariable name="cilium[1].R[19,3,3]" valueReference="237" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[19,3,3]" valueReference="237" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 239 -->
-    <ScalarVariable name="cilium[1].R[20,1,1]" valueReference="238" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[20,1,1]" valueReference="238" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 240 -->
     <ScalarVariable name="cilium[1].R[20,1,2]" valueReference="239" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 241 -->
@@ -504,7 +504,7 @@
     <!-- index 242 -->
     <ScalarVariable name="cilium[1].R[20,2,1]" valueReference="241" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 243 -->
-    <ScalarVariable name="cilium[1].R[20,2,2]" valueReference="242" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[20,2,2]" valueReference="242" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 244 -->
     <ScalarVariable name="cilium[1].R[20,2,3]" valueReference="243" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 245 -->
@@ -512,9 +512,9 @@
     <!-- index 246 -->
     <ScalarVariable name="cilium[1].R[20,3,2]" valueReference="245" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 247 -->
-    <ScalarVariable name="cilium[1].R[20,3,3]" valueReference="246" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="9.45e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[20,3,3]" valueReference="246" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="8.261399999999999e-10"/></ScalarVariable>
     <!-- index 248 -->
-    <ScalarVariable name="cilium[1].R[21,1,1]" valueReference="247" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="4.725e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[21,1,1]" valueReference="247" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="4.1306999999999995e-10"/></ScalarVariable>
     <!-- index 249 -->
     <ScalarVariable name="cilium[1].R[21,1,2]" valueReference="248" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 250 -->
@@ -522,7 +522,7 @@
     <!-- index 251 -->
     <ScalarVariable name="cilium[1].R[21,2,1]" valueReference="250" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 252 -->
-    <ScalarVariable name="cilium[1].R[21,2,2]" valueReference="251" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="4.725e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[21,2,2]" valueReference="251" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="4.1306999999999995e-10"/></ScalarVariable>
     <!-- index 253 -->
     <ScalarVariable name="cilium[1].R[21,2,3]" valueReference="252" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 254 -->
@@ -530,7 +530,7 @@
     <!-- index 255 -->
     <ScalarVariable name="cilium[1].R[21,3,2]" valueReference="254" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="0.0"/></ScalarVariable>
     <!-- index 256 -->
-    <ScalarVariable name="cilium[1].R[21,3,3]" valueReference="255" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="4.725e-10"/></ScalarVariable>
+    <ScalarVariable name="cilium[1].R[21,3,3]" valueReference="255" description="Resistance tensor of the node, R = -dF/dv of cilium 1" causality="input" variability="continuous"><Real unit="N.s/m" start="4.1306999999999995e-10"/></ScalarVariable>
     <!-- index 257 -->
     <ScalarVariable name="cilium[1].r[1,1]" valueReference="256" description="Node position of cilium 1" causality="output" variability="continuous" initial="calculated"><Real unit="m"/></ScalarVariable>
     <!-- index 258 -->

@@ -5,23 +5,15 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use metachron_axoneme::{
     Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters,
+    slender_body_drag,
 };
-use nalgebra::Matrix3;
 use std::hint::black_box;
 
 /// Resistive-force drag per station (N·s/m): ζ ≈ 4πμ/(ln(2L/a)+0.5) per unit length, μ = 1e-3 Pa s.
 fn rft_loads(ax: &Axoneme) -> Vec<CentrelineLoad> {
-    let c = ax.config();
-    let n = ax.station_count();
-    let ds = c.geometry.length / (n - 1) as f64;
-    let a = 0.5 * c.geometry.cilium_diameter;
-    let zeta = 4.0 * std::f64::consts::PI * 1e-3 / ((2.0 * c.geometry.length / a).ln() + 0.5);
-    (0..n)
-        .map(|i| CentrelineLoad {
-            resistance: Matrix3::identity() * zeta * if i == n - 1 { 0.5 * ds } else { ds },
-            ..CentrelineLoad::zero()
-        })
-        .collect()
+    let g = &ax.config().geometry;
+    let zeta = slender_body_drag(1e-3, g.length, 0.5 * g.cilium_diameter);
+    CentrelineLoad::isotropic_drag(zeta, g.length, ax.station_count())
 }
 
 fn beating(ax: &Axoneme) -> DyneinForcing {

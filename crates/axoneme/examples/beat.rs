@@ -9,9 +9,8 @@
 
 use metachron_axoneme::{
     Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters, Rk23,
-    Rk23Parameters,
+    Rk23Parameters, slender_body_drag,
 };
-use nalgebra::Matrix3;
 use std::f64::consts::PI;
 use std::time::Instant;
 
@@ -30,15 +29,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // (Section 3.1.5), lumped on the centreline stations and treated implicitly.
     let l = config.geometry.length;
     let n = ax.station_count();
-    let ds = l / (n - 1) as f64;
-    let zeta = 4.0 * PI * 1e-3 / ((2.0 * l / (0.5 * config.geometry.cilium_diameter)).ln() + 0.5);
-    let loads: Vec<CentrelineLoad> = (0..n)
-        .map(|i| CentrelineLoad {
-            resistance: Matrix3::identity() * zeta * if i + 1 == n { 0.5 * ds } else { ds },
-            ..CentrelineLoad::zero()
-        })
-        .collect();
-    ax.set_centreline_loads(&loads)?;
+    let zeta = slender_body_drag(1e-3, l, 0.5 * config.geometry.cilium_diameter);
+    ax.set_centreline_loads(&CentrelineLoad::isotropic_drag(zeta, l, n))?;
     // A travelling wave, 15 Hz: every pair with its in-plane sliding weight, 6e-4 N/m, half a
     // wavelength per length (bending in the beat plane, tip angle about 0.4 rad).
     let f_beat = 15.0;

@@ -57,6 +57,33 @@ impl CentrelineLoad {
             reference_velocity: Vector3::zeros(),
         }
     }
+
+    /// An isotropic drag `ζ` per unit length (N·s/m²) lumped on `stations` equally spaced
+    /// stations of a cilium of `length` (m): resistance `ζ Δs I`, half at the tip, none at
+    /// the clamped base, no force.
+    pub fn isotropic_drag(zeta: f64, length: f64, stations: usize) -> Vec<CentrelineLoad> {
+        let ds = length / (stations.max(2) - 1) as f64;
+        (0..stations)
+            .map(|i| {
+                let share = match i {
+                    0 => 0.0,
+                    _ if i + 1 == stations => 0.5 * ds,
+                    _ => ds,
+                };
+                CentrelineLoad {
+                    resistance: Matrix3::identity() * (zeta * share),
+                    ..CentrelineLoad::zero()
+                }
+            })
+            .collect()
+    }
+}
+
+/// Drag per unit length of a slender body, `ζ = 4πμ/(ln(2L/a) + 1/2)` (N·s/m²), for
+/// viscosity `mu` (Pa·s), length `length` and radius `radius` (m): the isotropic
+/// resistive-force drag of the examples and benchmarks (Section 3.1.5: μ = 1e-3 Pa·s).
+pub fn slender_body_drag(mu: f64, length: f64, radius: f64) -> f64 {
+    4.0 * PI * mu / ((2.0 * length / radius).ln() + 0.5)
 }
 
 /// The dynamic state of an [`Axoneme`] as plain arrays in the solver's internal units

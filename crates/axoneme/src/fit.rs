@@ -67,6 +67,31 @@ impl BeatTarget for ObservedBeat {
     }
 }
 
+/// A fluid whose loads do not depend on the motion: the same [`CentrelineLoad`] per station
+/// every step (e.g. [`CentrelineLoad::isotropic_drag`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstantLoads(pub Vec<CentrelineLoad>);
+
+impl CentrelineFluid for ConstantLoads {
+    fn loads(
+        &self,
+        _time: f64,
+        positions: &[Vector3<f64>],
+        _velocities: &[Vector3<f64>],
+        out: &mut [CentrelineLoad],
+    ) -> std::result::Result<(), String> {
+        if self.0.len() != positions.len() || out.len() != positions.len() {
+            return Err(format!(
+                "{} constant loads for {} stations",
+                self.0.len(),
+                positions.len()
+            ));
+        }
+        out.copy_from_slice(&self.0);
+        Ok(())
+    }
+}
+
 /// How a beat cycle is simulated and sampled.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CycleSetup {

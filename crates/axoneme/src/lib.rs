@@ -67,7 +67,7 @@ pub mod observed;
 
 pub mod fit;
 
-pub use axoneme::{Axoneme, AxonemeState, CentrelineLoad};
+pub use axoneme::{Axoneme, AxonemeState, CentrelineLoad, slender_body_drag};
 pub use config::{AxonemeConfig, DyneinForcing, DyneinWave};
 pub use error::{AxonemeError, Result};
 pub use solver::{Bdf2, Bdf2History, NewtonParameters, Rk23, Rk23Parameters, SolveReport};

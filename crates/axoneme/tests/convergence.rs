@@ -7,7 +7,7 @@ use metachron_axoneme::element::Anchor;
 use metachron_axoneme::section::{BeamSection, ShearCorrection};
 use metachron_axoneme::{
     Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters, NodalLoad, Rk23,
-    Rk23Parameters, Structure,
+    Rk23Parameters, Structure, slender_body_drag,
 };
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use std::f64::consts::PI;
@@ -88,15 +88,8 @@ fn beat_tip_samples(
     c.elements_per_microtubule = n;
     let mut ax = Axoneme::new(&c).unwrap();
     let l = c.geometry.length;
-    let stations = ax.station_count();
-    let ds = l / (stations - 1) as f64;
-    let zeta = 4.0 * PI * 1e-3 / ((2.0 * l / (0.5 * c.geometry.cilium_diameter)).ln() + 0.5);
-    let loads: Vec<CentrelineLoad> = (0..stations)
-        .map(|i| CentrelineLoad {
-            resistance: Matrix3::identity() * zeta * if i + 1 == stations { 0.5 * ds } else { ds },
-            ..CentrelineLoad::zero()
-        })
-        .collect();
+    let zeta = slender_body_drag(1e-3, l, 0.5 * c.geometry.cilium_diameter);
+    let loads = CentrelineLoad::isotropic_drag(zeta, l, ax.station_count());
     ax.set_centreline_loads(&loads).unwrap();
     ax.set_dynein(&travelling_wave(&ax, 1e-4)).unwrap();
     ax.solve_static(0.0, 4, &NewtonParameters::default())

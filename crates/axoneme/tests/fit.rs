@@ -3,38 +3,20 @@
 //! recovery of known parameters from a beat simulated with them.
 
 use metachron_axoneme::fit::{
-    self, BeatParameters, BeatTarget, CentrelineFluid, CycleSetup, SimulatedCycle, pair_weight,
+    self, BeatParameters, BeatTarget, ConstantLoads, CycleSetup, SimulatedCycle, pair_weight,
 };
 use metachron_axoneme::observed::ObservedBeat;
 use metachron_axoneme::{AxonemeConfig, CentrelineLoad, NewtonParameters};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use std::f64::consts::PI;
 
 const L: f64 = 7e-6;
 const OMEGA: f64 = 2.0 * PI * 14.0;
 
-/// Isotropic drag ζ Δs per station (ζ of a slender body in water).
-struct Drag;
-
-impl CentrelineFluid for Drag {
-    fn loads(
-        &self,
-        _time: f64,
-        positions: &[Vector3<f64>],
-        _velocities: &[Vector3<f64>],
-        out: &mut [CentrelineLoad],
-    ) -> Result<(), String> {
-        let n = positions.len();
-        let ds = L / (n - 1) as f64;
-        for (i, o) in out.iter_mut().enumerate() {
-            let share = if i + 1 == n { 0.5 * ds } else { ds };
-            *o = CentrelineLoad {
-                resistance: Matrix3::identity() * 2.7e-3 * share,
-                ..CentrelineLoad::zero()
-            };
-        }
-        Ok(())
-    }
+/// Isotropic drag ζ Δs per station (ζ = 2.7e-3 N s/m², of the order of a slender body's in
+/// water), the same every step.
+fn drag(stations: usize) -> ConstantLoads {
+    ConstantLoads(CentrelineLoad::isotropic_drag(2.7e-3, L, stations))
 }
 
 #[test]
@@ -164,7 +146,8 @@ fn fit_recovers_the_parameters_of_a_simulated_beat() {
         wavenumber: PI / L,
         phase_shift: 0.5,
     };
-    let cycle = fit::simulate_cycle(&setup, &truth.forcing(7, L, OMEGA).unwrap(), &Drag).unwrap();
+    let cycle =
+        fit::simulate_cycle(&setup, &truth.forcing(7, L, OMEGA).unwrap(), &drag(7)).unwrap();
     let target = SampledBeat {
         phase0: OMEGA * cycle.times[0] + truth.phase_shift,
         shapes: cycle
@@ -185,7 +168,7 @@ fn fit_recovers_the_parameters_of_a_simulated_beat() {
         phase_shift: 0.3,
     };
     let mut rms = Vec::new();
-    let report = fit::fit(&setup, &target, &start, &Drag, 6, 1e-9, &mut |p| {
+    let report = fit::fit(&setup, &target, &start, &drag(7), 6, 1e-9, &mut |p| {
         eprintln!("  iteration {}: RMS {:.3e} L", p.iteration, p.rms);
         rms.push(p.rms)
     })

@@ -12,51 +12,20 @@
 //! simulated in red/blue), and prints the RMS centreline distance in % of L.
 
 use axoneme_fmu::AxonemeFmu;
-use metachron_axoneme::fit::{
-    self, BeatParameters, CentrelineFluid, CycleSetup, FitProgress, SimulatedCycle,
-};
+use metachron_axoneme::DyneinForcing;
+use metachron_axoneme::fit::{self, BeatParameters, FitProgress, SimulatedCycle};
 use metachron_axoneme::observed::ObservedBeat;
-use metachron_axoneme::{CentrelineLoad, DyneinForcing};
-use metachron_filament::rft::{FluidLoads, ResistiveForceTheory, RftConfig};
 use metachron_fmi::{FmuModel, Resources};
 use metachron_plot::{Frame, plot_comparison};
-use nalgebra::{Matrix3, Vector3};
 use rayon::prelude::*;
 use std::f64::consts::PI;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
 
-/// The resistive-force fluid of `Rft.fmu`, evaluated on the centreline every step.
-struct Rft(ResistiveForceTheory);
-
-impl CentrelineFluid for Rft {
-    fn loads(
-        &self,
-        time: f64,
-        positions: &[Vector3<f64>],
-        velocities: &[Vector3<f64>],
-        out: &mut [CentrelineLoad],
-    ) -> Result<(), String> {
-        let p: Vec<[f64; 3]> = positions.iter().map(|v| [v.x, v.y, v.z]).collect();
-        let v: Vec<[f64; 3]> = velocities.iter().map(|v| [v.x, v.y, v.z]).collect();
-        let mut loads = FluidLoads::zeros(p.len());
-        self.0
-            .evaluate(time, &p, &v, &mut loads)
-            .map_err(|e| e.to_string())?;
-        for (o, (f, r)) in out
-            .iter_mut()
-            .zip(loads.force_at_rest.iter().zip(&loads.resistance))
-        {
-            *o = CentrelineLoad {
-                force: Vector3::from(*f),
-                resistance: Matrix3::from_fn(|a, b| r[a][b]),
-                reference_velocity: Vector3::zeros(),
-            };
-        }
-        Ok(())
-    }
-}
+#[path = "../tests/support/fit_setup.rs"]
+mod fit_setup;
+use fit_setup::{Rft, cycle_setup};
 
 struct Options {
     out: PathBuf,
@@ -105,18 +74,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let o = options()?;
     let config = AxonemeFmu::load_config(&Resources::new(Some(o.resources.clone())))
         .map_err(|e| format!("{}: {e:?}", o.resources.display()))?;
-    let setup = CycleSetup {
-        config: config.axoneme,
-        angular_frequency: config.dynein.angular_frequency,
-        steps_per_beat: o.steps_per_beat,
-        transient_beats: 1,
-        samples: 20,
-        newton: config.integration.newton,
-    };
+    let setup = cycle_setup(&config, o.steps_per_beat);
     let length = setup.config.geometry.length;
     let omega = setup.angular_frequency;
     let nodes = setup.config.elements_per_microtubule + 1;
-    let fluid = Rft(ResistiveForceTheory::new(RftConfig::airway())?);
+    let fluid = Rft::airway();
     std::fs::create_dir_all(&o.out)?;
     let start = Instant::now();
 

@@ -1,12 +1,13 @@
 //! Wall time per beat of a row of axonemes through the FMU model (no C ABI), each cilium in a
-//! resistive-force drag (`R = ζ Δs I` per node, ζ = 4πμ/(ln(2L/a) + 1/2), μ = 1e-3 Pa s,
-//! held as the fluid FMU would set it), cilia stepped in parallel by rayon.
+//! resistive-force drag held at the start values of the FMU's `R` inputs (`R = ζ Δs I` per
+//! station, `[inputs] drag_per_length` = ζ = 4πμ/(ln(2L/a) + 1/2), μ = 1e-3 Pa s), cilia
+//! stepped in parallel by rayon.
 //!
 //! `RAYON_NUM_THREADS=2 cargo run --release -p axoneme-fmu --example row_beat -- [resources] [steps_per_beat] [steps]`
 //! (defaults: `fmu/axoneme/resources/row8`, 50, 10).
 
 use axoneme_fmu::AxonemeFmu;
-use metachron_fmi::{Causality, FmuModel, Logger, Resources};
+use metachron_fmi::{FmuModel, Logger, Resources};
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -21,22 +22,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let config =
         AxonemeFmu::load_config(&Resources::new(Some(dir))).map_err(|e| format!("{e:?}"))?;
     let logger = Logger::silent();
-    let variables = AxonemeFmu::variables(&config);
     let mut model = AxonemeFmu::instantiate(&config, &logger).map_err(|e| format!("{e:?}"))?;
-    let (l, a): (f64, f64) = (7.0e-6, 112.5e-9);
-    let zeta = 4.0 * std::f64::consts::PI * 1e-3 / ((2.0 * l / a).ln() + 0.5);
-    let ds = l / 20.0;
-    for (vr, v) in variables.iter().enumerate() {
-        let diagonal = [",1,1]", ",2,2]", ",3,3]"]
-            .iter()
-            .any(|d| v.name.ends_with(d));
-        if v.causality == Causality::Input && v.name.contains(".R[") && diagonal {
-            let tip = v.name.contains(".R[21,");
-            model
-                .set_real(vr as u32, zeta * if tip { 0.5 * ds } else { ds })
-                .map_err(|e| format!("{e:?}"))?;
-        }
-    }
     let start = Instant::now();
     model.setup_experiment(0.0, None, None);
     model

@@ -66,14 +66,13 @@ pub struct InputDefaults {
 }
 
 impl InputDefaults {
-    /// Start value of `R[node, a, b]` (1-based node `j` is `node + 1`) for `nodes` stations
-    /// over the length `length` (m).
-    fn resistance(&self, node: usize, a: usize, b: usize, nodes: usize, length: f64) -> f64 {
-        if a != b || node == 0 {
-            return 0.0;
-        }
-        let ds = length / (nodes - 1) as f64;
-        self.drag_per_length * if node + 1 == nodes { 0.5 * ds } else { ds }
+    /// Start values of `R[j, a, b]` (row-major 3 × 3 per station) for `nodes` stations over
+    /// the length `length` (m).
+    fn resistances(&self, nodes: usize, length: f64) -> Vec<[f64; 9]> {
+        CentrelineLoad::isotropic_drag(self.drag_per_length, length, nodes)
+            .iter()
+            .map(|l| std::array::from_fn(|k| l.resistance[(k / 3, k % 3)]))
+            .collect()
     }
 }
 
@@ -370,17 +369,15 @@ impl FmuModel for AxonemeFmu {
 
     fn variables(c: &Config) -> Vec<Variable> {
         let layout = c.layout();
+        let resistance = c.inputs.resistances(
+            c.axoneme.elements_per_microtubule + 1,
+            c.axoneme.geometry.length,
+        );
         let mut variables = layout.variables(
             |slot| match slot.field {
                 BASE if slot.index == 1 => slot.cilium as f64 * c.row.spacing,
                 PHI => slot.cilium as f64 * c.row.phase_lag,
-                R => c.inputs.resistance(
-                    slot.index / 9,
-                    slot.index % 9 / 3,
-                    slot.index % 3,
-                    c.axoneme.elements_per_microtubule + 1,
-                    c.axoneme.geometry.length,
-                ),
+                R => resistance[slot.index / 9][slot.index % 9],
                 _ => 0.0,
             },
             |_| Vec::new(),
@@ -419,18 +416,7 @@ impl FmuModel for AxonemeFmu {
             adapt: false,
             cilia,
             frest: vec![vec![[0.0; 3]; nodes]; n],
-            resistance: vec![
-                (0..nodes)
-                    .map(|j| std::array::from_fn(|k| c.inputs.resistance(
-                        j,
-                        k / 3,
-                        k % 3,
-                        nodes,
-                        c.axoneme.geometry.length
-                    )))
-                    .collect();
-                n
-            ],
+            resistance: vec![c.inputs.resistances(nodes, c.axoneme.geometry.length); n],
             stale: true,
         })
     }

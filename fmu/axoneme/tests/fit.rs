@@ -4,43 +4,15 @@
 //! cilium.
 
 use axoneme_fmu::AxonemeFmu;
-use metachron_axoneme::fit::{self, CentrelineFluid, CycleSetup};
+use metachron_axoneme::DyneinForcing;
+use metachron_axoneme::fit;
 use metachron_axoneme::observed::ObservedBeat;
-use metachron_axoneme::{CentrelineLoad, DyneinForcing};
-use metachron_filament::rft::{FluidLoads, ResistiveForceTheory, RftConfig};
 use metachron_fmi::{FmuModel, Resources};
-use nalgebra::{Matrix3, Vector3};
 use std::path::PathBuf;
 
-struct Rft(ResistiveForceTheory);
-
-impl CentrelineFluid for Rft {
-    fn loads(
-        &self,
-        time: f64,
-        positions: &[Vector3<f64>],
-        velocities: &[Vector3<f64>],
-        out: &mut [CentrelineLoad],
-    ) -> Result<(), String> {
-        let p: Vec<[f64; 3]> = positions.iter().map(|v| [v.x, v.y, v.z]).collect();
-        let v: Vec<[f64; 3]> = velocities.iter().map(|v| [v.x, v.y, v.z]).collect();
-        let mut loads = FluidLoads::zeros(p.len());
-        self.0
-            .evaluate(time, &p, &v, &mut loads)
-            .map_err(|e| e.to_string())?;
-        for (o, (f, r)) in out
-            .iter_mut()
-            .zip(loads.force_at_rest.iter().zip(&loads.resistance))
-        {
-            *o = CentrelineLoad {
-                force: Vector3::from(*f),
-                resistance: Matrix3::from_fn(|a, b| r[a][b]),
-                reference_velocity: Vector3::zeros(),
-            };
-        }
-        Ok(())
-    }
-}
+#[path = "support/fit_setup.rs"]
+mod fit_setup;
+use fit_setup::{Rft, cycle_setup};
 
 /// The number after `label` in the comment block of the configuration.
 fn figure(text: &str, label: &str) -> f64 {
@@ -64,15 +36,8 @@ fn shipped_forcing_reproduces_the_fit_error() {
     let steps = figure(&text, "--steps-per-beat") as usize;
     let psi = figure(&text, "observation phase origin psi =");
     let config = AxonemeFmu::load_config(&Resources::new(Some(dir))).unwrap();
-    let setup = CycleSetup {
-        config: config.axoneme,
-        angular_frequency: config.dynein.angular_frequency,
-        steps_per_beat: steps,
-        transient_beats: 1,
-        samples: 20,
-        newton: config.integration.newton,
-    };
-    let fluid = Rft(ResistiveForceTheory::new(RftConfig::airway()).unwrap());
+    let setup = cycle_setup(&config, steps);
+    let fluid = Rft::airway();
     let (l, omega) = (setup.config.geometry.length, setup.angular_frequency);
     let cycle = fit::simulate_cycle(&setup, &config.dynein, &fluid).unwrap();
     let rms = fit::rms_distance(&fit::residuals(&cycle, &ObservedBeat, l, omega, psi));
@@ -96,4 +61,22 @@ fn shipped_forcing_reproduces_the_fit_error() {
         rms < rms_straight - 0.02,
         "the fit is no better than no forcing"
     );
+}
+
+/// The start values of `R` are the slender-body drag of the examples, to the 5 digits written.
+#[test]
+fn input_start_drag_is_the_slender_body_drag() {
+    for packaging in ["single", "row8"] {
+        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("resources")
+            .join(packaging);
+        let config = AxonemeFmu::load_config(&Resources::new(Some(dir))).unwrap();
+        let g = &config.axoneme.geometry;
+        let zeta = metachron_axoneme::slender_body_drag(1e-3, g.length, 0.5 * g.cilium_diameter);
+        let given = config.inputs.drag_per_length;
+        assert!(
+            (given - zeta).abs() < 1e-4 * zeta,
+            "{packaging}: {given} vs {zeta}"
+        );
+    }
 }

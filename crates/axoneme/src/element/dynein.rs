@@ -70,20 +70,11 @@ impl DyneinPair {
 
 #[cfg(test)]
 mod tests {
+    use super::super::sliding::testing::{deformed_state, tangent_error};
     use super::*;
-    use crate::rotation::exp;
 
     fn state() -> (Vec<Vector3<f64>>, Vec<Rotation3<f64>>, DyneinPair) {
-        let x = vec![
-            Vector3::new(0.0, 0.0, 0.0),
-            Vector3::new(0.35, 0.01, -0.02),
-            Vector3::new(0.01, 0.058, 0.003),
-            Vector3::new(0.36, 0.07, -0.01),
-        ];
-        let r = [0.1, -0.2, 0.15, 0.3]
-            .iter()
-            .map(|a| exp(&Vector3::new(0.5 * a, -a, 0.7 * a)))
-            .collect();
+        let (x, r) = deformed_state();
         let d = DyneinPair {
             a: Anchor::between(0, 1, 0.3),
             b: Anchor::between(2, 3, 0.3),
@@ -97,33 +88,8 @@ mod tests {
     #[test]
     fn tangent_matches_finite_differences() {
         let (mut x, mut r, d) = state();
-        let mut k = SlidingMatrix::zeros();
-        d.evaluate(&x, &r, 1.7, Some(&mut k));
-        let h = 1e-6;
-        let mut worst: f64 = 0.0;
-        for col in 0..24 {
-            let (node, c) = (col / 6, col % 6);
-            let mut fd = [SlidingVector::zeros(), SlidingVector::zeros()];
-            for (i, sign) in [1.0, -1.0].iter().enumerate() {
-                let (x0, r0) = (x[node], r[node]);
-                if c < 3 {
-                    x[node][c] += sign * h;
-                } else {
-                    let mut w = Vector3::zeros();
-                    w[c - 3] = sign * h;
-                    r[node] = exp(&w) * r0;
-                }
-                fd[i] = d.evaluate(&x, &r, 1.7, None);
-                x[node] = x0;
-                r[node] = r0;
-            }
-            worst = worst.max(((fd[0] - fd[1]) / (2.0 * h) - k.column(col)).amax());
-        }
-        assert!(
-            worst < 1e-6 * k.amax(),
-            "tangent error {worst:e} of {:e}",
-            k.amax()
-        );
+        let (worst, scale) = tangent_error(&mut x, &mut r, |x, r, k| d.evaluate(x, r, 1.7, k));
+        assert!(worst < 1e-6 * scale, "tangent error {worst:e} of {scale:e}");
     }
 
     /// Spring and motor on the same anchors evaluated at once (as the structure does) equal

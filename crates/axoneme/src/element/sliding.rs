@@ -173,32 +173,37 @@ impl SlidingLink {
     }
 }
 
+/// Shared by the tests of the sliding link and of the dynein motor.
 #[cfg(test)]
-mod tests {
+pub(crate) mod testing {
     use super::*;
     use crate::rotation::exp;
 
-    /// Analytic tangent against central differences of the force, at a deformed state.
-    #[test]
-    fn tangent_matches_finite_differences() {
-        let mut x = vec![
+    /// Four frame nodes of two deformed, rotated filament elements (internal units).
+    pub(crate) fn deformed_state() -> (Vec<Vector3<f64>>, Vec<Rotation3<f64>>) {
+        let x = vec![
             Vector3::new(0.0, 0.0, 0.0),
             Vector3::new(0.35, 0.01, -0.02),
             Vector3::new(0.01, 0.058, 0.003),
             Vector3::new(0.36, 0.07, -0.01),
         ];
-        let mut r: Vec<Rotation3<f64>> = [0.1, -0.2, 0.15, 0.3]
+        let r = [0.1, -0.2, 0.15, 0.3]
             .iter()
             .map(|a| exp(&Vector3::new(0.5 * a, -a, 0.7 * a)))
             .collect();
-        let link = SlidingLink {
-            a: Anchor::between(0, 1, 0.3),
-            b: Anchor::between(2, 3, 0.3),
-            stiffness: 2e3,
-            reference: -0.01,
-        };
+        (x, r)
+    }
+
+    /// Largest difference between the analytic tangent of `eval` at `(x, r)` and central
+    /// differences of its force over the 24 DOFs (spins as spatial rotation vectors), and the
+    /// largest tangent entry.
+    pub(crate) fn tangent_error(
+        x: &mut [Vector3<f64>],
+        r: &mut [Rotation3<f64>],
+        eval: impl Fn(&[Vector3<f64>], &[Rotation3<f64>], Option<&mut SlidingMatrix>) -> SlidingVector,
+    ) -> (f64, f64) {
         let mut k = SlidingMatrix::zeros();
-        link.evaluate(&x, &r, Some(&mut k));
+        eval(x, r, Some(&mut k));
         let h = 1e-6;
         let mut worst: f64 = 0.0;
         for col in 0..24 {
@@ -213,17 +218,32 @@ mod tests {
                     w[c - 3] = sign * h;
                     r[node] = exp(&w) * r0;
                 }
-                fd[i] = link.evaluate(&x, &r, None);
+                fd[i] = eval(x, r, None);
                 x[node] = x0;
                 r[node] = r0;
             }
-            let d = (fd[0] - fd[1]) / (2.0 * h);
-            worst = worst.max((d - k.column(col)).amax());
+            worst = worst.max(((fd[0] - fd[1]) / (2.0 * h) - k.column(col)).amax());
         }
-        assert!(
-            worst < 1e-6 * k.amax(),
-            "tangent error {worst:e} of {:e}",
-            k.amax()
-        );
+        (worst, k.amax())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::testing::{deformed_state, tangent_error};
+    use super::*;
+
+    /// Analytic tangent against central differences of the force, at a deformed state.
+    #[test]
+    fn tangent_matches_finite_differences() {
+        let (mut x, mut r) = deformed_state();
+        let link = SlidingLink {
+            a: Anchor::between(0, 1, 0.3),
+            b: Anchor::between(2, 3, 0.3),
+            stiffness: 2e3,
+            reference: -0.01,
+        };
+        let (worst, scale) = tangent_error(&mut x, &mut r, |x, r, k| link.evaluate(x, r, k));
+        assert!(worst < 1e-6 * scale, "tangent error {worst:e} of {scale:e}");
     }
 }
