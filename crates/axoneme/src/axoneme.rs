@@ -231,7 +231,7 @@ impl Axoneme {
                 s.add_spring(on(a, sj), on(b, sj), links.nexin)?;
                 s.add_sliding_link(on(a, sj), on(b, sj), links.nexin)?;
                 s.add_spring(on(a, sj), ring_at(&sheath_nodes, m, sj), links.radial_spoke)?;
-                s.add_spring(
+                s.add_tie(
                     on(a, sj),
                     ring_at(&membrane_nodes, m, sj),
                     links.membrane_link,
@@ -245,29 +245,41 @@ impl Axoneme {
                 }
             }
         }
-        // Membrane and sheath networks.
-        for (rings, gamma, w) in [
-            (&membrane_nodes, config.surfaces.membrane, w_mem),
-            (&sheath_nodes, config.surfaces.central_sheath, w_sh),
+        // Membrane and sheath networks: circumferential springs and, along the axis, axial
+        // springs (membrane: a 2D fluid in shear, every node tied to a doublet) or crossed
+        // diagonals (sheath: its nodes hang on central springs, the diagonals remove the
+        // twist mechanism).
+        for (rings, gamma, w, diagonals) in [
+            (&membrane_nodes, config.surfaces.membrane, w_mem, false),
+            (&sheath_nodes, config.surfaces.central_sheath, w_sh, true),
         ] {
             for i in 1..=n {
                 let trib = if i == n { 0.5 * le } else { le };
                 let d2 = w * w + le * le;
                 let k_circ = gamma * trib / w;
                 let k_diag = gamma * d2 * w / (2.0 * le * le * le);
+                let k_axial = gamma * w / le;
                 for m in 0..DOUBLETS {
                     let m1 = (m + 1) % DOUBLETS;
                     s.add_spring(Anchor::at(rings[i][m]), Anchor::at(rings[i][m1]), k_circ)?;
-                    s.add_spring(
-                        Anchor::at(rings[i - 1][m]),
-                        Anchor::at(rings[i][m1]),
-                        k_diag,
-                    )?;
-                    s.add_spring(
-                        Anchor::at(rings[i - 1][m1]),
-                        Anchor::at(rings[i][m]),
-                        k_diag,
-                    )?;
+                    if diagonals {
+                        s.add_spring(
+                            Anchor::at(rings[i - 1][m]),
+                            Anchor::at(rings[i][m1]),
+                            k_diag,
+                        )?;
+                        s.add_spring(
+                            Anchor::at(rings[i - 1][m1]),
+                            Anchor::at(rings[i][m]),
+                            k_diag,
+                        )?;
+                    } else {
+                        s.add_spring(
+                            Anchor::at(rings[i - 1][m]),
+                            Anchor::at(rings[i][m]),
+                            k_axial,
+                        )?;
+                    }
                 }
             }
         }

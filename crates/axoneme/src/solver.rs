@@ -17,9 +17,12 @@ use crate::units;
 pub struct NewtonParameters {
     /// Maximum Newton iterations per load step or time step.
     pub max_iterations: usize,
-    /// Convergence when the largest translational correction is below this (m).
+    /// Convergence when the largest translational correction is below this (m). Default
+    /// 1e-12 m, 1e-6 of the 1 µm scale of a beat: Newton converges quadratically there (the
+    /// next correction of a beat step is below 1e-14 m), so the error left is far smaller.
     pub displacement_tolerance: f64,
-    /// ... and the largest rotational correction below this (rad).
+    /// ... and the largest rotational correction below this (rad). Default 1e-7 rad: it moves
+    /// a point 100 nm off the node (a link's lever) by 1e-14 m.
     pub rotation_tolerance: f64,
     /// Alternatively, convergence when the largest nodal force residual is below this (N)...
     pub force_tolerance: f64,
@@ -31,8 +34,8 @@ impl Default for NewtonParameters {
     fn default() -> Self {
         NewtonParameters {
             max_iterations: 25,
-            displacement_tolerance: 1e-13,
-            rotation_tolerance: 1e-9,
+            displacement_tolerance: 1e-12,
+            rotation_tolerance: 1e-7,
             force_tolerance: 1e-23,
             moment_tolerance: 1e-29,
         }

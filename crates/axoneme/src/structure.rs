@@ -11,6 +11,7 @@ use crate::element::dynein::DyneinPair;
 use crate::element::planar_beam::PlanarBeam;
 use crate::element::sliding::{SlidingLink, SlidingMatrix};
 use crate::element::spring::Spring;
+use crate::element::tie::{Tie, TieMatrix};
 use crate::element::{Anchor, LocalMatrix};
 use crate::error::{AxonemeError, Result, non_negative, positive};
 use crate::rotation::exp;
@@ -154,6 +155,51 @@ pub(crate) struct Assembly {
     pub values: Vec<f64>,
 }
 
+/// Elements of one family that act on the same nodes (e.g. the four links of one station pair
+/// inside a beam element): evaluated one by one, summed, and assembled once with the group's
+/// slots, where a node whose weight is zero in every member has no slots.
+#[derive(Debug, Clone)]
+struct Group<const N: usize> {
+    members: Vec<usize>,
+    slots: [Option<usize>; N],
+}
+
+#[derive(Debug, Clone, Default)]
+struct ElementGroups {
+    springs: Vec<Group<12>>,
+    ties: Vec<Group<18>>,
+    sliding: Vec<Group<24>>,
+}
+
+/// Group element indices by their node lists, in order of first appearance; `slots` gives the
+/// DOFs of a node list with the nodes whose weight is zero in every member dropped.
+fn group_by_nodes<const N: usize>(
+    count: usize,
+    nodes: impl Fn(usize) -> [usize; 4],
+    weights: impl Fn(usize) -> [f64; 4],
+    slots: impl Fn([usize; 4], [bool; 4]) -> [Option<usize>; N],
+) -> Vec<Group<N>> {
+    let mut index = std::collections::HashMap::new();
+    let mut members: Vec<Vec<usize>> = Vec::new();
+    for i in 0..count {
+        let g = *index.entry(nodes(i)).or_insert_with(|| {
+            members.push(Vec::new());
+            members.len() - 1
+        });
+        members[g].push(i);
+    }
+    members
+        .into_iter()
+        .map(|m| {
+            let used: [bool; 4] = std::array::from_fn(|p| m.iter().any(|&i| weights(i)[p] != 0.0));
+            Group {
+                slots: slots(nodes(m[0]), used),
+                members: m,
+            }
+        })
+        .collect()
+}
+
 /// An assembled finite element structure (beams, springs, dynein pairs) with its state.
 #[derive(Debug)]
 pub struct Structure {
@@ -170,6 +216,7 @@ pub struct Structure {
     dof: Vec<[Option<usize>; 6]>,
     ndof: usize,
     springs: Vec<Spring>,
+    ties: Vec<Tie>,
     sliding: Vec<SlidingLink>,
     beams: Vec<Beam>,
     planar_beams: Vec<PlanarBeam>,
@@ -183,6 +230,8 @@ pub struct Structure {
     loads: Vec<NodalLoad>,
     /// Station of each node, if grouped (block-tridiagonal tangent).
     stations: Option<Vec<usize>>,
+    /// Springs, ties and sliding links grouped by their nodes (built with the DOFs).
+    groups: ElementGroups,
     sparse: Option<SparseSystem>,
 }
 
@@ -209,6 +258,7 @@ impl Structure {
             dof: Vec::new(),
             ndof: 0,
             springs: Vec::new(),
+            ties: Vec::new(),
             sliding: Vec::new(),
             beams: Vec::new(),
             planar_beams: Vec::new(),
@@ -219,6 +269,7 @@ impl Structure {
             drive_frequency: 0.0,
             loads: Vec::new(),
             stations: None,
+            groups: ElementGroups::default(),
             sparse: None,
         }
     }
@@ -328,6 +379,40 @@ impl Structure {
         self.springs.push(s);
         self.invalidate();
         Ok(self.springs.len() - 1)
+    }
+
+    /// Add a tie of stiffness `k` (N/m) from the cross-section of the microtubule element whose
+    /// end (frame) nodes carry anchor `a` to anchor `b` on point nodes, stress free now (see
+    /// [`crate::element::tie::Tie`]). Returns its index.
+    pub fn add_tie(&mut self, a: Anchor, b: Anchor, k: f64) -> Result<usize> {
+        non_negative("tie_stiffness", k)?;
+        for n in a.nodes.iter().chain(b.nodes.iter()) {
+            self.check_node(*n)?;
+        }
+        let kinds_ok = a.nodes.iter().all(|n| self.kind[*n] == NodeKind::Frame)
+            && b.nodes.iter().all(|n| self.kind[*n] == NodeKind::Point);
+        if !kinds_ok {
+            return Err(AxonemeError::InvalidParameter {
+                name: "tie anchor",
+                value: f64::NAN,
+                reason: "a tie joins frame nodes (first anchor) to point nodes (second anchor)",
+            });
+        }
+        let tie = Tie::new(a, b, k / units::STIFFNESS, &self.x, &self.r);
+        self.ties.push(tie);
+        self.invalidate();
+        Ok(self.ties.len() - 1)
+    }
+
+    /// The ties.
+    pub fn ties(&self) -> &[Tie] {
+        &self.ties
+    }
+
+    /// Gap `q - p - a` of tie `i` (m): the membrane end's displacement from the point the
+    /// microtubule section carries.
+    pub fn tie_gap(&self, i: usize) -> Vector3<f64> {
+        self.ties[i].gap(&self.x, &self.r) * units::LENGTH
     }
 
     /// Add a sliding link of sliding stiffness `k` (N/m) between two anchors whose nodes are the
@@ -556,12 +641,15 @@ impl Structure {
         &self.planar_beams
     }
 
-    /// Strain energy of beams and springs (J).
+    /// Strain energy of beams, springs, ties and sliding links (J).
     pub fn strain_energy(&self) -> f64 {
         let mut e = 0.0;
         for s in &self.springs {
             let d = s.chord(&self.x).norm() - s.rest_length;
             e += 0.5 * s.stiffness * d * d;
+        }
+        for t in &self.ties {
+            e += 0.5 * t.stiffness * t.gap(&self.x, &self.r).norm_squared();
         }
         for l in &self.sliding {
             let d = l.sliding(&self.x, &self.r);
@@ -598,12 +686,35 @@ impl Structure {
             self.dof.push(d);
         }
         self.ndof = n;
+        let anchors = |a: &Anchor, b: &Anchor| -> [f64; 4] {
+            [a.weights[0], a.weights[1], b.weights[0], b.weights[1]]
+        };
+        self.groups = ElementGroups {
+            springs: group_by_nodes(
+                self.springs.len(),
+                |i| self.springs[i].nodes(),
+                |i| anchors(&self.springs[i].a, &self.springs[i].b),
+                |nodes, used| self.slots_translational(nodes, used),
+            ),
+            ties: group_by_nodes(
+                self.ties.len(),
+                |i| self.ties[i].nodes(),
+                |i| anchors(&self.ties[i].a, &self.ties[i].b),
+                |nodes, used| self.slots_tie(nodes, used),
+            ),
+            sliding: group_by_nodes(
+                self.sliding.len(),
+                |i| self.sliding[i].nodes(),
+                |i| anchors(&self.sliding[i].a, &self.sliding[i].b),
+                |nodes, used| self.slots_frame4(nodes, used),
+            ),
+        };
     }
 
     /// Global DOFs of an element's 12 local slots.
-    fn slots_translational(&self, nodes: [usize; 4]) -> [Option<usize>; 12] {
+    fn slots_translational(&self, nodes: [usize; 4], used: [bool; 4]) -> [Option<usize>; 12] {
         let mut s = [None; 12];
-        for (p, n) in nodes.iter().enumerate() {
+        for (p, n) in nodes.iter().enumerate().filter(|(p, _)| used[*p]) {
             for c in 0..3 {
                 s[3 * p + c] = self.dof[*n][c];
             }
@@ -621,9 +732,22 @@ impl Structure {
         s
     }
 
-    fn slots_frame4(&self, nodes: [usize; 4]) -> [Option<usize>; 24] {
+    fn slots_tie(&self, nodes: [usize; 4], used: [bool; 4]) -> [Option<usize>; 18] {
+        let mut s = [None; 18];
+        for (p, n) in nodes.iter().enumerate().filter(|(p, _)| used[*p]) {
+            let (start, count) = if p < 2 {
+                (6 * p, 6)
+            } else {
+                (12 + 3 * (p - 2), 3)
+            };
+            s[start..start + count].copy_from_slice(&self.dof[*n][..count]);
+        }
+        s
+    }
+
+    fn slots_frame4(&self, nodes: [usize; 4], used: [bool; 4]) -> [Option<usize>; 24] {
         let mut s = [None; 24];
-        for (p, n) in nodes.iter().enumerate() {
+        for (p, n) in nodes.iter().enumerate().filter(|(p, _)| used[*p]) {
             for c in 0..6 {
                 s[6 * p + c] = self.dof[*n][c];
             }
@@ -641,27 +765,57 @@ impl Structure {
     ) {
         let mut k = LocalMatrix::zeros();
         let mut k24 = SlidingMatrix::zeros();
-        for s in &self.springs {
-            let f = s.evaluate(&self.x, tangent.then_some(&mut k));
-            let slots = self.slots_translational(s.nodes());
-            visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
+        let mut k18 = TieMatrix::zeros();
+        // a group's members summed into (fs, ks) before one visit
+        let mut fs = Vec::new();
+        let mut ks = Vec::new();
+        let sum = |fs: &mut Vec<f64>, ks: &mut Vec<f64>, first: bool, f: &[f64], k: &[f64]| {
+            if first {
+                fs.clear();
+                fs.extend_from_slice(f);
+                ks.clear();
+                ks.extend_from_slice(k);
+            } else {
+                fs.iter_mut().zip(f).for_each(|(a, b)| *a += b);
+                ks.iter_mut().zip(k).for_each(|(a, b)| *a += b);
+            }
+        };
+        for g in &self.groups.springs {
+            for (n, &i) in g.members.iter().enumerate() {
+                let f = self.springs[i].evaluate(&self.x, tangent.then_some(&mut k));
+                let kv: &[f64] = if tangent { k.as_slice() } else { &[] };
+                sum(&mut fs, &mut ks, n == 0, f.as_slice(), kv);
+            }
+            visit(&g.slots, &fs, tangent.then_some(ks.as_slice()));
         }
-        for (l, motor) in self.sliding.iter().zip(&self.link_motor) {
-            let f = match motor {
-                Some(i) => {
-                    let force = self.dynein_force(&self.dyneins[*i], &self.drive[*i], t);
-                    let k = l.stiffness;
-                    l.generalized(
-                        &self.x,
-                        &self.r,
-                        |delta| (k * delta - force, k),
-                        tangent.then_some(&mut k24),
-                    )
-                }
-                None => l.evaluate(&self.x, &self.r, tangent.then_some(&mut k24)),
-            };
-            let slots = self.slots_frame4(l.nodes());
-            visit(&slots, f.as_slice(), tangent.then_some(k24.as_slice()));
+        for g in &self.groups.ties {
+            for (n, &i) in g.members.iter().enumerate() {
+                let f = self.ties[i].evaluate(&self.x, &self.r, tangent.then_some(&mut k18));
+                let kv: &[f64] = if tangent { k18.as_slice() } else { &[] };
+                sum(&mut fs, &mut ks, n == 0, f.as_slice(), kv);
+            }
+            visit(&g.slots, &fs, tangent.then_some(ks.as_slice()));
+        }
+        for g in &self.groups.sliding {
+            for (n, &i) in g.members.iter().enumerate() {
+                let l = &self.sliding[i];
+                let f = match self.link_motor[i] {
+                    Some(m) => {
+                        let force = self.dynein_force(&self.dyneins[m], &self.drive[m], t);
+                        let k = l.stiffness;
+                        l.generalized(
+                            &self.x,
+                            &self.r,
+                            |delta| (k * delta - force, k),
+                            tangent.then_some(&mut k24),
+                        )
+                    }
+                    None => l.evaluate(&self.x, &self.r, tangent.then_some(&mut k24)),
+                };
+                let kv: &[f64] = if tangent { k24.as_slice() } else { &[] };
+                sum(&mut fs, &mut ks, n == 0, f.as_slice(), kv);
+            }
+            visit(&g.slots, &fs, tangent.then_some(ks.as_slice()));
         }
         for b in &self.beams {
             let f = b.evaluate(&self.x, &self.r, tangent.then_some(&mut k));
@@ -683,7 +837,7 @@ impl Structure {
         {
             let force = self.dynein_force(d, drive, t);
             let f = d.evaluate(&self.x, &self.r, force, tangent.then_some(&mut k24));
-            let slots = self.slots_frame4(d.nodes());
+            let slots = self.slots_frame4(d.nodes(), [true; 4]);
             visit(&slots, f.as_slice(), tangent.then_some(k24.as_slice()));
         }
     }
@@ -1099,5 +1253,109 @@ impl Structure {
             }
         }
         (f * units::FORCE, m * units::MOMENT)
+    }
+}
+
+#[cfg(test)]
+mod tangent_tests {
+    use super::Structure;
+    use crate::{Axoneme, AxonemeConfig, CentrelineLoad, DyneinForcing, NewtonParameters};
+    use std::f64::consts::PI;
+
+    /// The assembled tangent (elements, drag and mass terms) is the Jacobian of the assembled
+    /// residual, checked by central differences along random directions at a bent, beating
+    /// state of the full axoneme.
+    #[test]
+    fn assembled_tangent_is_the_jacobian_of_the_residual() {
+        let config = AxonemeConfig::paper();
+        let mut ax = Axoneme::new(&config).unwrap();
+        let n = ax.station_count();
+        let l = config.geometry.length;
+        ax.set_centreline_loads(&CentrelineLoad::isotropic_drag(2.4e-3, l, n))
+            .unwrap();
+        let mut dynein = DyneinForcing::off(n);
+        dynein.angular_frequency = 2.0 * PI * 15.0;
+        for (m, w) in dynein.waves.iter_mut().enumerate() {
+            w.amplitude.fill(6e-4 * crate::fit::pair_weight(m));
+            w.wavenumber = PI / l;
+        }
+        ax.set_dynein(&dynein).unwrap();
+        ax.solve_static(0.02, 4, &NewtonParameters::default())
+            .unwrap();
+        let s = ax.structure_mut();
+        s.ensure_dofs();
+        let t = 0.02 / crate::units::TIME;
+        let ndof = s.dof_count();
+        let rot = s.rotational_mask();
+        // element tangent as a product J v
+        let jv = |s: &Structure, v: &[f64]| -> Vec<f64> {
+            let mut out = vec![0.0; v.len()];
+            s.for_each_element(t, true, |slots, _f, k| {
+                let k = k.unwrap();
+                let m = slots.len();
+                for (a, ga) in slots.iter().enumerate() {
+                    let Some(ga) = ga else { continue };
+                    for (b, gb) in slots.iter().enumerate() {
+                        if let Some(gb) = gb {
+                            out[*ga] += k[a + m * b] * v[*gb];
+                        }
+                    }
+                }
+            });
+            out
+        };
+        let internal = |s: &Structure| -> Vec<f64> {
+            let mut out = vec![0.0; ndof];
+            s.for_each_element(t, false, |slots, f, _| {
+                for (a, ga) in slots.iter().enumerate() {
+                    if let Some(ga) = ga {
+                        out[*ga] += f[a];
+                    }
+                }
+            });
+            out
+        };
+        let base = s.configuration();
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut worst: f64 = 0.0;
+        for _ in 0..4 {
+            // translations of order 1e-3 µm, rotations of order 1e-3 rad
+            let v: Vec<f64> = rot.iter().map(|_| rnd() * 1e-3).collect();
+            let k = jv(s, &v);
+            let eps = 1e-4;
+            let scaled: Vec<f64> = v.iter().map(|x| x * eps).collect();
+            s.apply_increment(&scaled);
+            let fp = internal(s);
+            s.restore(&base);
+            let neg: Vec<f64> = scaled.iter().map(|x| -x).collect();
+            s.apply_increment(&neg);
+            let fm = internal(s);
+            s.restore(&base);
+            let scale = k.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let mut err: f64 = 0.0;
+            let mut at = 0;
+            for g in 0..ndof {
+                let fd = (fp[g] - fm[g]) / (2.0 * eps);
+                if (fd - k[g]).abs() > err {
+                    err = (fd - k[g]).abs();
+                    at = g;
+                }
+            }
+            println!(
+                "J v: max {scale:e}, largest difference {err:e} at dof {at} (rot {})",
+                rot[at]
+            );
+            worst = worst.max(err / scale);
+        }
+        assert!(
+            worst < 1e-6,
+            "tangent differs from the Jacobian by {worst:e} (relative)"
+        );
     }
 }

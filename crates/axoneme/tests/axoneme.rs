@@ -142,10 +142,13 @@ fn effective_bending_stiffness_between_bounds_and_tends_to_limits() {
         );
         last = ei;
     }
-    // k → 0 limit, with the (weak) membrane and sheath made negligible: ΣEI.
+    // k → 0 limit, with the (weak) membrane and sheath made negligible: ΣEI. The membrane
+    // is tied to the doublets' cross-sections in all three directions, so its network takes
+    // part in the free-sliding bending of the doublets: at 1e-4 γ it still adds 8e-4 ΣEI at
+    // n_B = 20 (1e-6 γ: negligible).
     let mut c = base;
-    c.surfaces.membrane *= 1e-4;
-    c.surfaces.central_sheath *= 1e-4;
+    c.surfaces.membrane *= 1e-6;
+    c.surfaces.central_sheath *= 1e-6;
     c.links.nexin *= 1e-6;
     let lower = effective_bending_stiffness(&c, mt) / mt;
     // k → ∞ limit (paper surfaces): ΣEI + sliding term, plus at most the surface term.

@@ -10,6 +10,7 @@ pub mod dynein;
 pub mod planar_beam;
 pub mod sliding;
 pub mod spring;
+pub mod tie;
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 

@@ -12,11 +12,11 @@
 //! composite). Interpolating the section rotation, not using the element chord, keeps the
 //! constraint consistent with the linear displacement field (a chord tangent locks bending when
 //! several links sit in one element). The link carries no axial load of its own and is
-//! invariant under rigid motion. The tangent is exact; its spin-spin part `k δ d·∇²t` is
-//! differenced from the analytic spin gradient (a function of the triads alone, no cancellation).
+//! invariant under rigid motion. The tangent is exact, its spin-spin part `k δ d·∇²t` in closed
+//! form too.
 
 use super::{Anchor, unit_and_projector};
-use crate::rotation::{exp, skew};
+use crate::rotation::skew;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 /// Local force vector of the sliding link: 4 nodes × (3 translations, 3 spins).
@@ -81,16 +81,49 @@ impl SlidingLink {
         Geometry { d: pb - pa, t, dt }
     }
 
-    /// `(∂t/∂φ_p)ᵀ d` for the four triads `r` (in slot order) at fixed separation `d`.
-    fn spin_gradient(&self, r: &[Rotation3<f64>; 4], d: &Vector3<f64>) -> [Vector3<f64>; 4] {
+    /// `∂G_p/∂φ_q` for the spin gradients `G_p = (∂t/∂φ_p)ᵀ d = w_p e_p × v_p` at fixed
+    /// separation `d`, `v_p = P_side(p) P_g d` (`P = (I - t tᵀ)/|u|` the derivative of a unit
+    /// vector `t = u/|u|`; `u_a = Σ w e` of each side, `s = t_a + t_b`, `t = s/|s|`). With
+    /// `δe_q = -[e_q]ₓ δφ_q` and `δ(P y) = M(u, y) δu`,
+    /// `M = -(1/|u|) ((t·y) P + t yᵀ P + (P y) tᵀ)`:
+    /// `δv_a = M(u_a, P_g d) δu_a + P_a M(s, d) δs`, `δs = P_a δu_a + P_b δu_b`, and
+    /// `∂G_p/∂φ_q = w_p [e_p]ₓ ∂v_p/∂φ_q + δ_pq w_p [v_p]ₓ [e_p]ₓ`.
+    fn spin_hessian(&self, r: &[Rotation3<f64>], d: &Vector3<f64>) -> [[Matrix3<f64>; 4]; 4] {
+        let nodes = self.nodes();
         let w = self.weights();
-        let e: [Vector3<f64>; 4] = std::array::from_fn(|p| r[p] * Vector3::x());
-        let (ta, pra) = unit_and_projector(e[0] * w[0] + e[1] * w[1]);
-        let (tb, prb) = unit_and_projector(e[2] * w[2] + e[3] * w[3]);
-        let (_, prg) = unit_and_projector(ta + tb);
+        let e: [Vector3<f64>; 4] = std::array::from_fn(|p| r[nodes[p]] * Vector3::x());
+        let ua = e[0] * w[0] + e[1] * w[1];
+        let ub = e[2] * w[2] + e[3] * w[3];
+        let (ta, pa) = unit_and_projector(ua);
+        let (tb, pb) = unit_and_projector(ub);
+        let sv = ta + tb;
+        let (tg, pg) = unit_and_projector(sv);
+        let m = |u: &Vector3<f64>, t: &Vector3<f64>, p: &Matrix3<f64>, y: &Vector3<f64>| {
+            let py = p * y;
+            -(p * t.dot(y) + t * (y.transpose() * p) + py * t.transpose()) / u.norm()
+        };
+        let yg = pg * d;
+        let ms = m(&sv, &tg, &pg, d);
+        let sides = [(pa, m(&ua, &ta, &pa, &yg)), (pb, m(&ub, &tb, &pb, &yg))];
+        let v = [pa * yg, pb * yg];
+        // ∂u_side/∂φ_q
+        let du: [Matrix3<f64>; 4] = std::array::from_fn(|q| skew(&e[q]) * -w[q]);
+        let side = |p: usize| usize::from(p >= 2);
         std::array::from_fn(|p| {
-            let side = if p < 2 { prg * pra } else { prg * prb };
-            (side * skew(&e[p]) * (-w[p])).transpose() * d
+            let (pp, mp) = &sides[side(p)];
+            let ep = skew(&e[p]) * w[p];
+            std::array::from_fn(|q| {
+                let ps = if side(q) == 0 { &pa } else { &pb };
+                let mut dv = pp * ms * ps * du[q];
+                if side(q) == side(p) {
+                    dv += mp * du[q];
+                }
+                let mut hpq = ep * dv;
+                if p == q {
+                    hpq += skew(&v[side(p)]) * skew(&e[p]) * w[p];
+                }
+                hpq
+            })
         })
     }
 
@@ -146,26 +179,13 @@ impl SlidingLink {
                     vt += blk.transpose();
                 }
             }
-            // second derivative of t along d: spin-spin block of k δ ∇²(d·t), by central
-            // differences of the (exact) spin gradient, a function of the triads only.
-            let h = 1e-6;
-            let nodes = self.nodes();
-            let mut rr: [Rotation3<f64>; 4] = std::array::from_fn(|p| r[nodes[p]]);
-            for q in 0..4 {
-                for c in 0..3 {
-                    let mut w = Vector3::zeros();
-                    w[c] = h;
-                    let r0 = rr[q];
-                    rr[q] = exp(&w) * r0;
-                    let gp = self.spin_gradient(&rr, &geo.d);
-                    rr[q] = exp(&-w) * r0;
-                    let gm = self.spin_gradient(&rr, &geo.d);
-                    rr[q] = r0;
-                    for p in 0..4 {
-                        let col = (gp[p] - gm[p]) * (sigma / (2.0 * h));
-                        let mut v = kk.fixed_view_mut::<3, 1>(6 * p + 3, 6 * q + 3 + c);
-                        v += col;
-                    }
+            // spin-spin block σ ∂G_p/∂φ_q of the spin gradient G_p = w_p e_p × v_p, with
+            // v_p = P_side P_g d, in closed form (see `spin_hessian`)
+            let h = self.spin_hessian(r, &geo.d);
+            for (p, row) in h.iter().enumerate() {
+                for (q, hpq) in row.iter().enumerate() {
+                    let mut v = kk.fixed_view_mut::<3, 3>(6 * p + 3, 6 * q + 3);
+                    v += hpq * sigma;
                 }
             }
         }
