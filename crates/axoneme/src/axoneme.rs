@@ -13,13 +13,24 @@
 //!   elements; links attach to the beam centrelines;
 //! * at every link station (every 87.5 nm) there are: nexin links between adjacent doublets
 //!   (an axial spring, eq. 4, holding their distance, plus a sliding link of the same stiffness
-//!   resisting longitudinal shear — the property the nexin value was measured for), a radial spoke from each doublet to the sheath, a link from each
-//!   doublet to the membrane, and links from each sheath point to both central microtubules;
-//!   link ends inside a beam element are interpolated linearly (C⁰) between its nodes;
-//! * membrane and sheath are rings of 9 point nodes at every beam-node station, joined by
-//!   circumferential springs and crossed diagonals sized so that the network has the surface
-//!   stiffness γ both axially and circumferentially and a small shear stiffness `γ w²/l²`
-//!   (lipid bilayers are nearly fluid in shear; the diagonals remove the twist mechanism);
+//!   resisting longitudinal shear — the property the nexin value was measured for), a radial
+//!   spoke from each doublet to the sheath, a link from each doublet to the membrane, and
+//!   links from each sheath point to both central microtubules; link ends inside a beam
+//!   element are interpolated linearly (C⁰) between its nodes;
+//! * the doublet-membrane link ties the membrane "almost rigidly to the immediate portion" of
+//!   the doublet (Section 3.1.2): an isotropic 200 pN/nm spring between the membrane point and
+//!   the point the doublet's cross-section carries at the reference offset
+//!   ([`crate::element::tie::Tie`]). A central spring would hold only the link's length and
+//!   leave the membrane free to slide along and around the axoneme (links measured in 21 pN
+//!   compression near the base, a negative lateral stiffness) and each doublet free to spin
+//!   about its axis; Newton then stalled on those modes;
+//! * membrane and sheath are rings of 9 point nodes at every beam-node station. The membrane
+//!   network is circumferential and axial springs giving the surface stiffness γ in both
+//!   directions and no shear stiffness (a lipid bilayer is a 2D fluid; the ties hold every
+//!   node). The sheath network is circumferential springs and crossed diagonals sized for γ
+//!   in both directions, with a shear stiffness `γ w²/l²` (the diagonals remove the twist
+//!   mechanism of a sheath that hangs on central springs); that shear stiffness depends on
+//!   the element length l;
 //! * external (fluid) forces given on the centreline stations are shared equally by the nine
 //!   membrane nodes of the station.
 

@@ -1,10 +1,12 @@
-//! The checked-in model description equals the generator's output.
+//! The checked-in model descriptions equal the generator's output.
 #[test]
-fn checked_in_model_description_is_current() {
+fn checked_in_model_descriptions_are_current() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    metachron_fmi::check_checked_in::<axoneme_fmu::AxonemeFmu>(
-        &root.join("resources/single"),
-        &root.join("../../modelDescription/Axoneme.xml"),
-    )
-    .unwrap();
+    for (dir, id) in [("single", "Axoneme"), ("row8", "AxonemeRow8")] {
+        metachron_fmi::check_checked_in::<axoneme_fmu::AxonemeFmu>(
+            &root.join("resources").join(dir),
+            &root.join(format!("../../modelDescription/{id}.xml")),
+        )
+        .unwrap();
+    }
 }
