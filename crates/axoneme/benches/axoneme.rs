@@ -33,7 +33,10 @@ fn bench(c: &mut Criterion) {
     let loads = rft_loads(&ax);
     ax.set_centreline_loads(&loads).unwrap();
     ax.set_dynein(&beating(&ax)).unwrap();
-    // one Newton iteration (tangent assembly + block LU + update) of the static problem
+    // one Newton iteration (tangent assembly + block LU + update) of the static problem, at
+    // its equilibrium (from the straight state the full load needs load steps)
+    ax.solve_static(0.0, 4, &NewtonParameters::default())
+        .unwrap();
     c.bench_function("axoneme n_B=20: one Newton iteration", |b| {
         b.iter(|| black_box(ax.structure_mut().newton_iteration(0.0).unwrap()))
     });

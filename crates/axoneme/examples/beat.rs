@@ -2,9 +2,11 @@
 //! travelling dynein wave: wall time and Newton work of the implicit BDF2 integrator, and the
 //! step count of the paper's explicit RK2(3) on a short window, extrapolated to a beat.
 //!
-//! `cargo run --release -p metachron-axoneme --example beat -- [steps_per_beat] [beats] [newton]`
+//! `cargo run --release -p metachron-axoneme --example beat -- [steps_per_beat] [beats] [newton] [forcing]`
 //! with `newton` = `full` (default: a fresh Jacobian every iteration) or `modified` (the
-//! factorised Jacobian is kept while it contracts the corrections).
+//! factorised Jacobian is kept while it contracts the corrections), and `forcing` a TOML file
+//! whose `[dynein]` table replaces the travelling wave, e.g. the fitted beat of
+//! `fmu/axoneme/resources/single/config.toml`.
 //! Set `RAYON_NUM_THREADS=1` to time one core.
 
 use metachron_axoneme::{
@@ -23,6 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some("modified") => true,
         Some(other) => return Err(format!("newton must be modified or full, not {other}").into()),
     };
+    let forcing = args.next();
     let config = AxonemeConfig::paper();
     let mut ax = Axoneme::new(&config)?;
     // Resistive force theory drag per unit length, ζ = 4πμ/(ln(2L/a) + 1/2), μ = 1e-3 Pa s
@@ -32,15 +35,34 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let zeta = slender_body_drag(1e-3, l, 0.5 * config.geometry.cilium_diameter);
     ax.set_centreline_loads(&CentrelineLoad::isotropic_drag(zeta, l, n))?;
     // A travelling wave, 15 Hz: every pair with its in-plane sliding weight, 6e-4 N/m, half a
-    // wavelength per length (bending in the beat plane, tip angle about 0.4 rad).
-    let f_beat = 15.0;
-    let mut dynein = DyneinForcing::off(n);
-    dynein.angular_frequency = 2.0 * PI * f_beat;
-    for (m, w) in dynein.waves.iter_mut().enumerate() {
-        w.amplitude
-            .fill(6e-4 * metachron_axoneme::fit::pair_weight(m));
-        w.wavenumber = PI / l;
-    }
+    // wavelength per length (bending in the beat plane, tip angle about 0.4 rad); or the
+    // `[dynein]` table of the file given.
+    let dynein = match forcing {
+        Some(path) => {
+            let text = std::fs::read_to_string(&path).map_err(|e| format!("{path}: {e}"))?;
+            let mut table: toml::Table =
+                toml::from_str(&text).map_err(|e| format!("{path}: {e}"))?;
+            let section = table
+                .remove("dynein")
+                .ok_or_else(|| format!("{path}: no [dynein] table"))?;
+            let forcing: DyneinForcing = section
+                .try_into()
+                .map_err(|e| format!("{path}: [dynein]: {e}"))?;
+            println!("forcing: [dynein] of {path}");
+            forcing
+        }
+        None => {
+            let mut dynein = DyneinForcing::off(n);
+            dynein.angular_frequency = 2.0 * PI * 15.0;
+            for (m, w) in dynein.waves.iter_mut().enumerate() {
+                w.amplitude
+                    .fill(6e-4 * metachron_axoneme::fit::pair_weight(m));
+                w.wavenumber = PI / l;
+            }
+            dynein
+        }
+    };
+    let f_beat = dynein.angular_frequency / (2.0 * PI);
     ax.set_dynein(&dynein)?;
     // Start from the equilibrium under the t = 0 forces (no impulsive onset of the motors).
     let start = Instant::now();

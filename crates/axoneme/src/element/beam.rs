@@ -20,7 +20,8 @@
 //! The tangent (eqs. 8-9) is `K_m + K_G`: the material part `K_m = L₀ Bᵀ C B` in closed form;
 //! the geometric part (the stress-fixed derivative of `L₀ Bᵀ σ`) as `K_G = J - K_m`, with `J`
 //! the central-difference Jacobian of the exact internal force in element-local coordinates
-//! (relative accuracy about 1e-9, so Newton stays quadratic to that level). On in-plane states
+//! (relative accuracy about 1e-9, so Newton stays quadratic to that level; half of its
+//! columns follow from translation and rotation invariance). On in-plane states
 //! both parts agree with Appendix A's `K_M` and `K_G` (tested).
 
 use super::planar_beam::BeamRigidities;
@@ -172,14 +173,19 @@ impl Beam {
         let f = self.force_from(&st);
         let km = self.material_stiffness(&st);
         // Difference in element-local coordinates (x_i at the origin): the force depends on
-        // x_j - x_i only, and this avoids cancellation against the absolute coordinates.
-        let x = [Vector3::zeros(), x[1] - x[0]];
+        // x_j - x_i only, and this avoids cancellation against the absolute coordinates. Only
+        // the x_j and φ_i columns are differenced: the force depends on d = x_j - x_i alone
+        // (∂/∂x_i = -∂/∂x_j), and it turns with a rigid rotation δφ of the element, so
+        // `J_xj (δφ × d) + J_φi δφ + J_φj δφ = δφ × f` (block by block) gives the φ_j columns.
+        let d = x[1] - x[0];
+        let x = [Vector3::zeros(), d];
         let ht = 1e-6 * self.length;
         let hr = 1e-6;
         let mut jac = LocalMatrix::zeros();
-        for col in 0..12 {
-            let node = col / 6;
-            let comp = col % 6;
+        for (node, comp, col) in (0..3)
+            .map(|c| (1, c, 6 + c))
+            .chain((3..6).map(|c| (0, c, c)))
+        {
             let mut fp = LocalVector::zeros();
             let mut fm = LocalVector::zeros();
             for (sign, out) in [(1.0, &mut fp), (-1.0, &mut fm)] {
@@ -197,6 +203,15 @@ impl Beam {
             let h = if comp < 3 { ht } else { hr };
             jac.set_column(col, &((fp - fm) / (2.0 * h)));
         }
+        let j_xj = jac.fixed_view::<12, 3>(0, 6).into_owned();
+        let j_phi_i = jac.fixed_view::<12, 3>(0, 3).into_owned();
+        jac.fixed_view_mut::<12, 3>(0, 0).copy_from(&(-j_xj));
+        let mut j_phi_j = j_xj * skew(&d) - j_phi_i;
+        for b in 0..4 {
+            let mut blk = j_phi_j.fixed_view_mut::<3, 3>(3 * b, 0);
+            blk -= skew(&f.fixed_rows::<3>(3 * b).into_owned());
+        }
+        jac.fixed_view_mut::<12, 3>(0, 9).copy_from(&j_phi_j);
         let kg = jac - km;
         (f, km, kg)
     }
