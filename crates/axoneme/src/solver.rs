@@ -268,6 +268,12 @@ impl Structure {
     }
 }
 
+/// A Newton correction this many times larger than the first one of the same step means the
+/// iteration diverges: the step is given up at once and split, rather than run to the
+/// iteration limit (on the fitted beat at 50 steps per beat the four diverging steps per beat
+/// pass the factor within 3 to 7 iterations, and cost 25 each before).
+const DIVERGENCE_GROWTH: f64 = 10.0;
+
 /// Implicit BDF2 integrator with Newton iterations on
 /// `J = K_m + K_G + c² M + c R`, `c = 3/(2h)` (first step: backward Euler, `c = 1/h`).
 ///
@@ -441,6 +447,7 @@ impl Bdf2 {
         // modified Newton: keep the factorised Jacobian while it contracts the corrections
         let mut fresh_needed = !(reuse && structure.factor_coefficients() == Some(coeffs));
         let mut previous: Option<f64> = None;
+        let mut first_size: Option<f64> = None;
         let mut initial: Option<f64> = None;
         for _ in 0..self.newton.max_iterations {
             let delta = structure.difference(&base);
@@ -495,6 +502,11 @@ impl Bdf2 {
                 fresh_needed = true;
             }
             previous = Some(size);
+            // diverging: a correction ten times the first of this step (the step is split)
+            let first = *first_size.get_or_insert(size);
+            if size > DIVERGENCE_GROWTH * first {
+                break;
+            }
         }
         self.scratch = asm;
         if !converged {

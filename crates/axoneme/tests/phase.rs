@@ -89,6 +89,7 @@ fn dynein_work_matches_quadrature_and_update_moves_phase() {
     let (next, w_old) = ax.adapt_phase(&before, t, dt).unwrap();
     let expected = metachron_axoneme::phase::paper_phase_update(phi, w, dw).unwrap();
     println!("phase {phi} -> {next} (W = {w_old:e})");
-    assert_eq!(w_old, w);
+    // the same W to round-off: set_phase folds φ into the drive phases, W takes it out again
+    assert!((w_old - w).abs() <= 1e-12 * w.abs(), "{w_old:e} vs {w:e}");
     assert!((next - expected).abs() < 1e-15 && ax.phase() == next);
 }
