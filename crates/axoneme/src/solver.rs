@@ -495,6 +495,15 @@ impl Bdf2 {
                 break;
             }
             let size = self.newton.scaled_size(&rhs, &rot);
+            // the error left after this correction, estimated from the contraction ρ of the
+            // last two (Hairer & Wanner IV.8): ρ/(1-ρ) |δ| within the tolerances
+            if let Some(prev) = previous {
+                let rho = size / prev;
+                if rho < 1.0 && rho / (1.0 - rho) * size <= 1.0 {
+                    converged = true;
+                    break;
+                }
+            }
             if let Some(prev) = previous
                 && !refresh
                 && size > 0.25 * prev
