@@ -88,7 +88,9 @@ pub struct Links {
     pub nexin: f64,
     /// Radial spoke stiffness, A tubule to central sheath (N/m); Section 3.1.2: 10 pN/nm.
     pub radial_spoke: f64,
-    /// Doublet-membrane link stiffness (N/m); Section 3.1.2: 200 pN/nm.
+    /// Doublet-membrane link stiffness (N/m); Section 3.1.2: 200 pN/nm, "almost rigidly":
+    /// an isotropic tie to the point the doublet's section carries
+    /// ([`crate::element::tie::Tie`]).
     pub membrane_link: f64,
     /// Central sheath to central-pair link stiffness (N/m), one link from every sheath node to
     /// each central microtubule. *Assumption*: 10 pN/nm (Section 3.1.4: the sheath proteins

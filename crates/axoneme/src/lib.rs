@@ -1,7 +1,7 @@
 //! Structural model of one 9+2 cilium axoneme (Sections 2, 3.1-3.2, 3.4, 4.4, 5 and Appendix A
 //! of the paper): eleven microtubules as large-deflection total-Lagrangian Timoshenko beams,
-//! cross-linked by nexin links, radial spokes and membrane links (axial springs, eq. 4),
-//! enclosed in an elastic membrane and central sheath, driven by dynein motors (eq. 12) that
+//! cross-linked by nexin links and radial spokes (axial springs, eq. 4), tied to an elastic
+//! membrane and enclosing a central sheath, driven by dynein motors (eq. 12) that
 //! slide the doublets, with static Newton, implicit BDF2 and the paper's adaptive RK2(3)
 //! solvers for eq. 17; the least-squares fit of the motors to the observed beat (Section 3.4).
 //!
