@@ -13,9 +13,12 @@
 //! the station blocks is dense anyway. Pivoting is within the blocks only, which is stable for
 //! the (nearly symmetric, positive definite) stiffness-dominated tangents of eq. 17.
 
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::lu::partial_pivoting::factor::{lu_in_place, lu_in_place_scratch};
+use faer::linalg::lu::partial_pivoting::solve::{solve_in_place_scratch, solve_in_place_with_conj};
 use faer::linalg::matmul::matmul;
-use faer::linalg::solvers::{PartialPivLu, SolveCore};
-use faer::{Accum, Conj, Mat, MatMut, MatRef, Par};
+use faer::perm::PermRef;
+use faer::{Accum, Conj, MatMut, MatRef, Par};
 
 /// Layout of a block-tridiagonal matrix: contiguous DOF ranges per block and, for every entry
 /// of the assembly pattern (in assembly order), its slot in the flat block storage.
@@ -110,44 +113,76 @@ impl BlockLayout {
         }
     }
 
-    /// Factorise the matrix assembled into `storage` by [`BlockLayout::scatter`].
-    pub(crate) fn factorise(&self, storage: &[f64]) -> BlockFactor {
+    /// Scratch for the in-place LU and solves of the largest block with `rhs` columns.
+    fn scratch(&self, rhs: usize) -> MemBuffer {
+        let m = (0..self.blocks()).map(|b| self.size(b)).max().unwrap_or(0);
+        MemBuffer::new(StackReq::any_of(&[
+            lu_in_place_scratch::<usize, f64>(m, m, Par::Seq, Default::default()),
+            solve_in_place_scratch::<usize, f64>(m, rhs.max(1), Par::Seq),
+        ]))
+    }
+
+    /// Factorise the matrix assembled into `storage` by [`BlockLayout::scatter`] in place
+    /// (sequential kernels): each `D_b` becomes the LU of the Schur complement `S_b` and each
+    /// `U_b` becomes `X_b = S_b^{-1} U_b`; the `L_b` stay. `storage` then holds the
+    /// factorisation for [`BlockLayout::solve`] until it is assembled again.
+    pub(crate) fn factorise(&self, storage: &mut [f64]) -> BlockFactor {
         let nb = self.blocks();
+        let max = (0..nb).map(|b| self.size(b)).max().unwrap_or(0);
+        let mut buffer = self.scratch(max);
+        let mut perms = Vec::with_capacity(nb);
+        // the diagonal blocks come first, then the off-diagonal ones
+        let split = self.l_start.first().copied().unwrap_or(self.storage_len);
+        let (diagonal, off) = storage.split_at_mut(split);
+        for b in 0..nb {
+            let m = self.size(b);
+            let d0 = self.d_start[b];
+            let mut s = MatMut::from_column_major_slice_mut(&mut diagonal[d0..d0 + m * m], m, m);
+            if b > 0 {
+                let mp = self.size(b - 1);
+                let l0 = self.l_start[b - 1] - split;
+                let x0 = self.u_start[b - 1] - split;
+                let l = MatRef::from_column_major_slice(&off[l0..l0 + m * mp], m, mp);
+                let x = MatRef::from_column_major_slice(&off[x0..x0 + mp * m], mp, m);
+                matmul(s.as_mut(), Accum::Add, l, x, -1.0, Par::Seq);
+            }
+            let (mut forward, mut inverse) = (vec![0usize; m], vec![0usize; m]);
+            lu_in_place(
+                s.as_mut(),
+                &mut forward,
+                &mut inverse,
+                Par::Seq,
+                MemStack::new(&mut buffer),
+                Default::default(),
+            );
+            if b + 1 < nb {
+                let mn = self.size(b + 1);
+                let u0 = self.u_start[b] - split;
+                let x = MatMut::from_column_major_slice_mut(&mut off[u0..u0 + m * mn], m, mn);
+                let lu = s.as_ref();
+                solve_in_place_with_conj(
+                    lu,
+                    lu,
+                    PermRef::new_checked(&forward, &inverse, m),
+                    Conj::No,
+                    x,
+                    Par::Seq,
+                    MemStack::new(&mut buffer),
+                );
+            }
+            perms.push((forward, inverse));
+        }
+        BlockFactor { perms }
+    }
+
+    /// Solve `J δ = rhs` in place with the factorisation `factor` that
+    /// [`BlockLayout::factorise`] left in `storage`.
+    pub(crate) fn solve(&self, factor: &BlockFactor, storage: &[f64], rhs: &mut [f64]) {
+        let nb = self.blocks();
+        let mut buffer = self.scratch(1);
         let block = |start: usize, rows: usize, cols: usize| -> MatRef<'_, f64> {
             MatRef::from_column_major_slice(&storage[start..start + rows * cols], rows, cols)
         };
-        let mut lus = Vec::with_capacity(nb);
-        let mut xs: Vec<Mat<f64>> = Vec::with_capacity(nb.saturating_sub(1));
-        let mut ls = Vec::with_capacity(nb.saturating_sub(1));
-        for b in 0..nb {
-            let m = self.size(b);
-            let mut s = block(self.d_start[b], m, m).to_owned();
-            if b > 0 {
-                let l = block(self.l_start[b - 1], m, self.size(b - 1)).to_owned();
-                matmul(
-                    s.as_mut(),
-                    Accum::Add,
-                    l.as_ref(),
-                    xs[b - 1].as_ref(),
-                    -1.0,
-                    Par::Seq,
-                );
-                ls.push(l);
-            }
-            let lu = PartialPivLu::new(s.as_ref());
-            if b + 1 < nb {
-                let mut x = block(self.u_start[b], m, self.size(b + 1)).to_owned();
-                lu.solve_in_place_with_conj(Conj::No, x.as_mut());
-                xs.push(x);
-            }
-            lus.push(lu);
-        }
-        BlockFactor { lus, xs, ls }
-    }
-
-    /// Solve `J δ = rhs` in place with a factorisation of this layout.
-    pub(crate) fn solve(&self, factor: &BlockFactor, rhs: &mut [f64]) {
-        let nb = self.blocks();
         // forward: y_b = S_b^{-1} (r_b - L_{b-1} y_{b-1})
         for b in 0..nb {
             let (lo, hi) = (self.offsets[b], self.offsets[b + 1]);
@@ -159,17 +194,21 @@ impl BlockLayout {
                     1,
                 );
                 let y = MatMut::from_column_major_slice_mut(&mut cur[..hi - lo], hi - lo, 1);
-                matmul(
-                    y,
-                    Accum::Add,
-                    factor.ls[b - 1].as_ref(),
-                    y_prev,
-                    -1.0,
-                    Par::Seq,
-                );
+                let l = block(self.l_start[b - 1], hi - lo, self.size(b - 1));
+                matmul(y, Accum::Add, l, y_prev, -1.0, Par::Seq);
             }
             let y = MatMut::from_column_major_slice_mut(&mut rhs[lo..hi], hi - lo, 1);
-            factor.lus[b].solve_in_place_with_conj(Conj::No, y);
+            let lu = block(self.d_start[b], hi - lo, hi - lo);
+            let (forward, inverse) = &factor.perms[b];
+            solve_in_place_with_conj(
+                lu,
+                lu,
+                PermRef::new_checked(forward, inverse, hi - lo),
+                Conj::No,
+                y,
+                Par::Seq,
+                MemStack::new(&mut buffer),
+            );
         }
         // backward: x_b = y_b - X_b x_{b+1}
         for b in (0..nb.saturating_sub(1)).rev() {
@@ -178,7 +217,8 @@ impl BlockLayout {
             let x_next =
                 MatRef::from_column_major_slice(&next[..self.size(b + 1)], self.size(b + 1), 1);
             let y = MatMut::from_column_major_slice_mut(&mut cur[lo..], hi - lo, 1);
-            matmul(y, Accum::Add, factor.xs[b].as_ref(), x_next, -1.0, Par::Seq);
+            let x = block(self.u_start[b], hi - lo, self.size(b + 1));
+            matmul(y, Accum::Add, x, x_next, -1.0, Par::Seq);
         }
     }
 }
@@ -206,18 +246,18 @@ impl BlockScatter<'_> {
     }
 }
 
-/// A block-tridiagonal factorisation: LU of each Schur complement `S_b`, the blocks
-/// `X_b = S_b^{-1} U_b` and the sub-diagonal blocks `L_b`.
-#[derive(Debug)]
+/// The row permutations (forward, inverse) of the LU of each Schur complement; the factors
+/// themselves are in the storage that [`BlockLayout::factorise`] worked on.
+#[derive(Debug, Clone)]
 pub(crate) struct BlockFactor {
-    lus: Vec<PartialPivLu<f64>>,
-    xs: Vec<Mat<f64>>,
-    ls: Vec<Mat<f64>>,
+    perms: Vec<(Vec<usize>, Vec<usize>)>,
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use faer::Mat;
+    use faer::linalg::solvers::{PartialPivLu, SolveCore};
 
     /// The block Thomas solve agrees with a dense LU solve of the same (diagonally dominant,
     /// unsymmetric) block-tridiagonal matrix given as duplicated pattern entries.
@@ -252,10 +292,10 @@ mod tests {
         let layout = BlockLayout::new(offsets.clone(), &entries).unwrap();
         let mut storage = Vec::new();
         layout.scatter(&mut storage).extend(&values);
-        let factor = layout.factorise(&storage);
+        let factor = layout.factorise(&mut storage);
         let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
         let mut x = b.clone();
-        layout.solve(&factor, &mut x);
+        layout.solve(&factor, &storage, &mut x);
         let mut y = Mat::<f64>::from_fn(n, 1, |i, _| b[i]);
         PartialPivLu::new(dense.as_ref()).solve_in_place_with_conj(Conj::No, y.as_mut());
         let err = (0..n).map(|i| (x[i] - y[(i, 0)]).abs()).fold(0.0, f64::max);

@@ -19,7 +19,7 @@ use crate::section::{BeamSection, ShearCorrection};
 use crate::units;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
 /// Kind of a node.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -169,6 +169,29 @@ struct ElementGroups {
     springs: Vec<Group<12>>,
     ties: Vec<Group<18>>,
     sliding: Vec<Group<24>>,
+}
+
+/// Evaluate the members of group `g` with `eval` (force, and tangent into the matrix given),
+/// sum them (the first straight into `acc`) and visit the sum once.
+fn assemble_group<const N: usize>(
+    g: &Group<N>,
+    tangent: bool,
+    k: &mut SMatrix<f64, N, N>,
+    acc: &mut SMatrix<f64, N, N>,
+    visit: &mut impl FnMut(&[Option<usize>], &[f64], Option<&[f64]>),
+    eval: impl Fn(usize, Option<&mut SMatrix<f64, N, N>>) -> SVector<f64, N>,
+) {
+    let Some((first, rest)) = g.members.split_first() else {
+        return;
+    };
+    let mut f = eval(*first, tangent.then_some(&mut *acc));
+    for &i in rest {
+        f += eval(i, tangent.then_some(&mut *k));
+        if tangent {
+            *acc += &*k;
+        }
+    }
+    visit(&g.slots, f.as_slice(), tangent.then_some(acc.as_slice()));
 }
 
 /// Group element indices by their node lists, in order of first appearance; `slots` gives the
@@ -766,56 +789,36 @@ impl Structure {
         let mut k = LocalMatrix::zeros();
         let mut k24 = SlidingMatrix::zeros();
         let mut k18 = TieMatrix::zeros();
-        // a group's members summed into (fs, ks) before one visit
-        let mut fs = Vec::new();
-        let mut ks = Vec::new();
-        let sum = |fs: &mut Vec<f64>, ks: &mut Vec<f64>, first: bool, f: &[f64], k: &[f64]| {
-            if first {
-                fs.clear();
-                fs.extend_from_slice(f);
-                ks.clear();
-                ks.extend_from_slice(k);
-            } else {
-                fs.iter_mut().zip(f).for_each(|(a, b)| *a += b);
-                ks.iter_mut().zip(k).for_each(|(a, b)| *a += b);
-            }
-        };
+        let mut acc = LocalMatrix::zeros();
+        let mut acc18 = TieMatrix::zeros();
+        let mut acc24 = SlidingMatrix::zeros();
         for g in &self.groups.springs {
-            for (n, &i) in g.members.iter().enumerate() {
-                let f = self.springs[i].evaluate(&self.x, tangent.then_some(&mut k));
-                let kv: &[f64] = if tangent { k.as_slice() } else { &[] };
-                sum(&mut fs, &mut ks, n == 0, f.as_slice(), kv);
-            }
-            visit(&g.slots, &fs, tangent.then_some(ks.as_slice()));
+            assemble_group(g, tangent, &mut k, &mut acc, &mut visit, |i, k| {
+                self.springs[i].evaluate(&self.x, k)
+            });
         }
         for g in &self.groups.ties {
-            for (n, &i) in g.members.iter().enumerate() {
-                let f = self.ties[i].evaluate(&self.x, &self.r, tangent.then_some(&mut k18));
-                let kv: &[f64] = if tangent { k18.as_slice() } else { &[] };
-                sum(&mut fs, &mut ks, n == 0, f.as_slice(), kv);
-            }
-            visit(&g.slots, &fs, tangent.then_some(ks.as_slice()));
+            assemble_group(g, tangent, &mut k18, &mut acc18, &mut visit, |i, k| {
+                self.ties[i].evaluate(&self.x, &self.r, k)
+            });
         }
         for g in &self.groups.sliding {
-            for (n, &i) in g.members.iter().enumerate() {
+            assemble_group(g, tangent, &mut k24, &mut acc24, &mut visit, |i, k| {
                 let l = &self.sliding[i];
-                let f = match self.link_motor[i] {
+                match self.link_motor[i] {
                     Some(m) => {
                         let force = self.dynein_force(&self.dyneins[m], &self.drive[m], t);
-                        let k = l.stiffness;
+                        let stiffness = l.stiffness;
                         l.generalized(
                             &self.x,
                             &self.r,
-                            |delta| (k * delta - force, k),
-                            tangent.then_some(&mut k24),
+                            |delta| (stiffness * delta - force, stiffness),
+                            k,
                         )
                     }
-                    None => l.evaluate(&self.x, &self.r, tangent.then_some(&mut k24)),
-                };
-                let kv: &[f64] = if tangent { k24.as_slice() } else { &[] };
-                sum(&mut fs, &mut ks, n == 0, f.as_slice(), kv);
-            }
-            visit(&g.slots, &fs, tangent.then_some(ks.as_slice()));
+                    None => l.evaluate(&self.x, &self.r, k),
+                }
+            });
         }
         for b in &self.beams {
             let f = b.evaluate(&self.x, &self.r, tangent.then_some(&mut k));
@@ -925,9 +928,13 @@ impl Structure {
         out.external.clear();
         out.external.resize(n, 0.0);
         out.values.clear();
-        // with a block layout the tangent goes straight into the dense blocks
+        // with a block layout the tangent goes straight into the dense blocks, which held the
+        // kept factorisation (it is gone with them)
         let mut storage = match self.sparse.as_mut() {
             Some(sys) if tangent && sys.blocks.is_some() => {
+                if matches!(sys.factor, Some((Factor::Blocks(_), _, _))) {
+                    sys.factor = None;
+                }
                 Some(std::mem::take(&mut sys.block_storage))
             }
             _ => None,
@@ -1028,7 +1035,7 @@ impl Structure {
             if !values.is_empty() {
                 layout.scatter(&mut sys.block_storage).extend(values);
             }
-            let f = layout.factorise(&sys.block_storage);
+            let f = layout.factorise(&mut sys.block_storage);
 
             sys.factor = Some((Factor::Blocks(f), coeffs.0, coeffs.1));
             return Ok(());
@@ -1069,7 +1076,7 @@ impl Structure {
             .as_ref()
             .ok_or_else(|| singular("no factorisation".into()))?;
         match (factor, &sys.blocks) {
-            (Factor::Blocks(f), Some(layout)) => layout.solve(f, rhs),
+            (Factor::Blocks(f), Some(layout)) => layout.solve(f, &sys.block_storage, rhs),
             (Factor::Sparse(lu), _) => {
                 let n = rhs.len();
                 let mut b = faer::MatMut::from_column_major_slice_mut(rhs, n, 1);

@@ -20,8 +20,9 @@
 //! The tangent (eqs. 8-9) is `K_m + K_G`: the material part `K_m = L₀ Bᵀ C B` in closed form;
 //! the geometric part (the stress-fixed derivative of `L₀ Bᵀ σ`) as `K_G = J - K_m`, with `J`
 //! the central-difference Jacobian of the exact internal force in element-local coordinates
-//! (relative accuracy about 1e-9, so Newton stays quadratic to that level; half of its
-//! columns follow from translation and rotation invariance). On in-plane states
+//! (relative accuracy about 1e-9, so Newton stays quadratic to that level). Only its three
+//! φ_i columns are differenced: the x_j columns are `K_m` plus the closed-form derivative of
+//! B's `[d]ₓ` terms, the others follow from translation and rotation invariance. On in-plane states
 //! both parts agree with Appendix A's `K_M` and `K_G` (tested).
 
 use super::planar_beam::BeamRigidities;
@@ -44,6 +45,10 @@ pub struct BeamState {
     pub moment: Vector3<f64>,
     /// Strain-displacement matrix `B` (6 × 12).
     b: Matrix6x12,
+    /// Midpoint triad `R_m`.
+    rm: Matrix3<f64>,
+    /// `δφ_m = (I - P) δφ_i + P δφ_j`.
+    p: Matrix3<f64>,
 }
 
 /// The 3D TL Timoshenko beam element.
@@ -139,6 +144,8 @@ impl Beam {
             force,
             moment,
             b,
+            rm: *rm.matrix(),
+            p,
         }
     }
 
@@ -172,38 +179,39 @@ impl Beam {
         let st = self.state(&x[0], &r[0], &x[1], &r[1]);
         let f = self.force_from(&st);
         let km = self.material_stiffness(&st);
-        // Difference in element-local coordinates (x_i at the origin): the force depends on
-        // x_j - x_i only, and this avoids cancellation against the absolute coordinates. Only
-        // the x_j and φ_i columns are differenced: the force depends on d = x_j - x_i alone
-        // (∂/∂x_i = -∂/∂x_j), and it turns with a rigid rotation δφ of the element, so
+        // Only the φ_i columns are differenced, in element-local coordinates (x_i at the
+        // origin, no cancellation against the absolute coordinates). The force depends on
+        // d = x_j - x_i alone, and only through the strains and the `[d]ₓ` of B's force rows:
+        // `J_xj = K_m,xj + [0; (I - P)ᵀ [n]ₓ; 0; Pᵀ [n]ₓ]` with `n = R_m N` the spatial force,
+        // and `J_xi = -J_xj`. It turns with a rigid rotation δφ of the element, so
         // `J_xj (δφ × d) + J_φi δφ + J_φj δφ = δφ × f` (block by block) gives the φ_j columns.
         let d = x[1] - x[0];
         let x = [Vector3::zeros(), d];
-        let ht = 1e-6 * self.length;
         let hr = 1e-6;
         let mut jac = LocalMatrix::zeros();
-        for (node, comp, col) in (0..3)
-            .map(|c| (1, c, 6 + c))
-            .chain((3..6).map(|c| (0, c, c)))
-        {
+        for c in 0..3 {
             let mut fp = LocalVector::zeros();
             let mut fm = LocalVector::zeros();
             for (sign, out) in [(1.0, &mut fp), (-1.0, &mut fm)] {
-                let mut xs = x;
                 let mut rs = r;
-                if comp < 3 {
-                    xs[node][comp] += sign * ht;
-                } else {
-                    let mut w = Vector3::zeros();
-                    w[comp - 3] = sign * hr;
-                    rs[node] = exp(&w) * rs[node];
-                }
-                *out = self.local_force(&xs, &rs);
+                let mut w = Vector3::zeros();
+                w[c] = sign * hr;
+                rs[0] = exp(&w) * rs[0];
+                *out = self.local_force(&x, &rs);
             }
-            let h = if comp < 3 { ht } else { hr };
-            jac.set_column(col, &((fp - fm) / (2.0 * h)));
+            jac.set_column(3 + c, &((fp - fm) / (2.0 * hr)));
         }
-        let j_xj = jac.fixed_view::<12, 3>(0, 6).into_owned();
+        let sn = skew(&(st.rm * st.force));
+        let mut j_xj = km.fixed_view::<12, 3>(0, 6).into_owned();
+        {
+            let mut rows = j_xj.fixed_view_mut::<3, 3>(3, 0);
+            rows += (Matrix3::identity() - st.p).transpose() * sn;
+        }
+        {
+            let mut rows = j_xj.fixed_view_mut::<3, 3>(9, 0);
+            rows += st.p.transpose() * sn;
+        }
+        jac.fixed_view_mut::<12, 3>(0, 6).copy_from(&j_xj);
         let j_phi_i = jac.fixed_view::<12, 3>(0, 3).into_owned();
         jac.fixed_view_mut::<12, 3>(0, 0).copy_from(&(-j_xj));
         let mut j_phi_j = j_xj * skew(&d) - j_phi_i;
@@ -232,5 +240,66 @@ impl Beam {
                 f
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tangent `K_m + K_G` is the Jacobian of the force for the multiplicative spin
+    /// update, at a stretched, sheared, bent and twisted state, to 1e-6 of the largest entry
+    /// of `K_G` (the geometric part alone is small beside `K_m`, so it is checked on its own
+    /// scale).
+    #[test]
+    fn tangent_matches_finite_differences() {
+        // internal units; rigidities of about the microtubule's, EA/L and EI/L³ far apart
+        let rig = BeamRigidities {
+            ea: 2e4,
+            ga: 8e3,
+            gj: 0.8,
+            ei: 1.0,
+        };
+        let x0 = [Vector3::zeros(), Vector3::new(0.35, 0.0, 0.0)];
+        let r0 = [Rotation3::identity(); 2];
+        let beam = Beam::new([0, 1], &x0, &r0, rig);
+        let x = [
+            Vector3::new(0.01, -0.02, 0.005),
+            Vector3::new(0.33, 0.08, -0.04),
+        ];
+        let r = [
+            exp(&Vector3::new(0.3, -0.2, 0.25)),
+            exp(&Vector3::new(-0.1, 0.4, 0.6)),
+        ];
+        let (_, km, kg) = beam.tangent_split(x, r);
+        let k = km + kg;
+        let h = 1e-7;
+        let mut worst: f64 = 0.0;
+        for col in 0..12 {
+            let (node, c) = (col / 6, col % 6);
+            let mut fd = [LocalVector::zeros(), LocalVector::zeros()];
+            for (i, sign) in [1.0, -1.0].iter().enumerate() {
+                let (mut xs, mut rs) = (x, r);
+                if c < 3 {
+                    xs[node][c] += sign * h;
+                } else {
+                    let mut w = Vector3::zeros();
+                    w[c - 3] = sign * h;
+                    rs[node] = exp(&w) * rs[node];
+                }
+                fd[i] = beam.local_force(&xs, &rs);
+            }
+            worst = worst.max(((fd[0] - fd[1]) / (2.0 * h) - k.column(col)).amax());
+        }
+        assert!(
+            kg.amax() > 1e-3 * km.amax(),
+            "the state is not stressed enough"
+        );
+        assert!(
+            worst < 1e-6 * kg.amax(),
+            "tangent error {worst:e}, K_G {:e}, K_m {:e}",
+            kg.amax(),
+            km.amax()
+        );
     }
 }

@@ -43,6 +43,13 @@ struct Geometry {
     t: Vector3<f64>,
     /// ∂t/∂φ_p for the four nodes.
     dt: [Matrix3<f64>; 4],
+    /// Section axes `e_p = R_p e₁` of the four nodes.
+    e: [Vector3<f64>; 4],
+    /// Per side (a, b): `u = Σ w e`, its unit vector and projector.
+    sides: [(Vector3<f64>, Vector3<f64>, Matrix3<f64>); 2],
+    /// `s = t_a + t_b` and the projector of `t = s/|s|`.
+    s: Vector3<f64>,
+    pg: Matrix3<f64>,
 }
 
 impl SlidingLink {
@@ -71,14 +78,25 @@ impl SlidingLink {
         let pa = x[nodes[0]] * w[0] + x[nodes[1]] * w[1];
         let pb = x[nodes[2]] * w[2] + x[nodes[3]] * w[3];
         let e: [Vector3<f64>; 4] = std::array::from_fn(|p| r[nodes[p]] * Vector3::x());
-        let (ta, pra) = unit_and_projector(e[0] * w[0] + e[1] * w[1]);
-        let (tb, prb) = unit_and_projector(e[2] * w[2] + e[3] * w[3]);
-        let (t, prg) = unit_and_projector(ta + tb);
+        let ua = e[0] * w[0] + e[1] * w[1];
+        let ub = e[2] * w[2] + e[3] * w[3];
+        let (ta, pra) = unit_and_projector(ua);
+        let (tb, prb) = unit_and_projector(ub);
+        let sv = ta + tb;
+        let (t, prg) = unit_and_projector(sv);
         let dt = std::array::from_fn(|p| {
             let side = if p < 2 { prg * pra } else { prg * prb };
             side * skew(&e[p]) * (-w[p])
         });
-        Geometry { d: pb - pa, t, dt }
+        Geometry {
+            d: pb - pa,
+            t,
+            dt,
+            e,
+            sides: [(ua, ta, pra), (ub, tb, prb)],
+            s: sv,
+            pg: prg,
+        }
     }
 
     /// `∂G_p/∂φ_q` for the spin gradients `G_p = (∂t/∂φ_p)ᵀ d = w_p e_p × v_p` at fixed
@@ -88,37 +106,38 @@ impl SlidingLink {
     /// `M = -(1/|u|) ((t·y) P + t yᵀ P + (P y) tᵀ)`:
     /// `δv_a = M(u_a, P_g d) δu_a + P_a M(s, d) δs`, `δs = P_a δu_a + P_b δu_b`, and
     /// `∂G_p/∂φ_q = w_p [e_p]ₓ ∂v_p/∂φ_q + δ_pq w_p [v_p]ₓ [e_p]ₓ`.
-    fn spin_hessian(&self, r: &[Rotation3<f64>], d: &Vector3<f64>) -> [[Matrix3<f64>; 4]; 4] {
-        let nodes = self.nodes();
+    fn spin_hessian(&self, geo: &Geometry) -> [[Matrix3<f64>; 4]; 4] {
         let w = self.weights();
-        let e: [Vector3<f64>; 4] = std::array::from_fn(|p| r[nodes[p]] * Vector3::x());
-        let ua = e[0] * w[0] + e[1] * w[1];
-        let ub = e[2] * w[2] + e[3] * w[3];
-        let (ta, pa) = unit_and_projector(ua);
-        let (tb, pb) = unit_and_projector(ub);
-        let sv = ta + tb;
-        let (tg, pg) = unit_and_projector(sv);
+        let (e, d) = (&geo.e, &geo.d);
+        let [(ua, ta, pa), (ub, tb, pb)] = &geo.sides;
+        let (sv, tg, pg) = (&geo.s, &geo.t, &geo.pg);
         let m = |u: &Vector3<f64>, t: &Vector3<f64>, p: &Matrix3<f64>, y: &Vector3<f64>| {
             let py = p * y;
             -(p * t.dot(y) + t * (y.transpose() * p) + py * t.transpose()) / u.norm()
         };
         let yg = pg * d;
-        let ms = m(&sv, &tg, &pg, d);
-        let sides = [(pa, m(&ua, &ta, &pa, &yg)), (pb, m(&ub, &tb, &pb, &yg))];
+        let ms = m(sv, tg, pg, d);
+        let sides = [(pa, m(ua, ta, pa, &yg)), (pb, m(ub, tb, pb, &yg))];
         let v = [pa * yg, pb * yg];
         // ∂u_side/∂φ_q
         let du: [Matrix3<f64>; 4] = std::array::from_fn(|q| skew(&e[q]) * -w[q]);
         let side = |p: usize| usize::from(p >= 2);
+        // dv[i][q] = ∂v_i/∂φ_q for the two sides i
+        let dv: [[Matrix3<f64>; 4]; 2] = std::array::from_fn(|i| {
+            let (pi, mi) = &sides[i];
+            let through_s = [*pi * ms * *pa, *pi * ms * *pb];
+            std::array::from_fn(|q| {
+                let mut dvq = through_s[side(q)] * du[q];
+                if side(q) == i {
+                    dvq += mi * du[q];
+                }
+                dvq
+            })
+        });
         std::array::from_fn(|p| {
-            let (pp, mp) = &sides[side(p)];
             let ep = skew(&e[p]) * w[p];
             std::array::from_fn(|q| {
-                let ps = if side(q) == 0 { &pa } else { &pb };
-                let mut dv = pp * ms * ps * du[q];
-                if side(q) == side(p) {
-                    dv += mp * du[q];
-                }
-                let mut hpq = ep * dv;
+                let mut hpq = ep * dv[side(p)][q];
                 if p == q {
                     hpq += skew(&v[side(p)]) * skew(&e[p]) * w[p];
                 }
@@ -181,7 +200,7 @@ impl SlidingLink {
             }
             // spin-spin block σ ∂G_p/∂φ_q of the spin gradient G_p = w_p e_p × v_p, with
             // v_p = P_side P_g d, in closed form (see `spin_hessian`)
-            let h = self.spin_hessian(r, &geo.d);
+            let h = self.spin_hessian(&geo);
             for (p, row) in h.iter().enumerate() {
                 for (q, hpq) in row.iter().enumerate() {
                     let mut v = kk.fixed_view_mut::<3, 3>(6 * p + 3, 6 * q + 3);
