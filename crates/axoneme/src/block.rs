@@ -269,13 +269,7 @@ mod tests {
         let mut entries = Vec::new();
         let mut values = Vec::new();
         let mut dense = Mat::<f64>::zeros(n, n);
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rnd = crate::testing::uniform(12345);
         for r in 0..n {
             for c in 0..n {
                 if block(r).abs_diff(block(c)) <= 1 {

@@ -72,3 +72,18 @@ pub use config::{AxonemeConfig, DyneinForcing, DyneinWave};
 pub use error::{AxonemeError, Result};
 pub use solver::{Bdf2, Bdf2History, NewtonParameters, Rk23, Rk23Parameters, SolveReport};
 pub use structure::{NodalLoad, Structure};
+
+/// Helpers of the unit tests.
+#[cfg(test)]
+pub(crate) mod testing {
+    /// A reproducible stream of uniform numbers in [-0.5, 0.5) (a 64-bit LCG).
+    pub(crate) fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
+}

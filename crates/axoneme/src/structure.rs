@@ -12,7 +12,7 @@ use crate::element::planar_beam::PlanarBeam;
 use crate::element::sliding::{SlidingLink, SlidingMatrix};
 use crate::element::spring::Spring;
 use crate::element::tie::{Tie, TieMatrix};
-use crate::element::{Anchor, LocalMatrix};
+use crate::element::{Anchor, LocalMatrix, anchor_weights};
 use crate::error::{AxonemeError, Result, non_negative, positive};
 use crate::rotation::exp;
 use crate::section::{BeamSection, ShearCorrection};
@@ -709,26 +709,23 @@ impl Structure {
             self.dof.push(d);
         }
         self.ndof = n;
-        let anchors = |a: &Anchor, b: &Anchor| -> [f64; 4] {
-            [a.weights[0], a.weights[1], b.weights[0], b.weights[1]]
-        };
         self.groups = ElementGroups {
             springs: group_by_nodes(
                 self.springs.len(),
                 |i| self.springs[i].nodes(),
-                |i| anchors(&self.springs[i].a, &self.springs[i].b),
+                |i| anchor_weights(&self.springs[i].a, &self.springs[i].b),
                 |nodes, used| self.slots_translational(nodes, used),
             ),
             ties: group_by_nodes(
                 self.ties.len(),
                 |i| self.ties[i].nodes(),
-                |i| anchors(&self.ties[i].a, &self.ties[i].b),
+                |i| anchor_weights(&self.ties[i].a, &self.ties[i].b),
                 |nodes, used| self.slots_tie(nodes, used),
             ),
             sliding: group_by_nodes(
                 self.sliding.len(),
                 |i| self.sliding[i].nodes(),
-                |i| anchors(&self.sliding[i].a, &self.sliding[i].b),
+                |i| anchor_weights(&self.sliding[i].a, &self.sliding[i].b),
                 |nodes, used| self.slots_frame4(nodes, used),
             ),
         };
@@ -1323,13 +1320,7 @@ mod tangent_tests {
             out
         };
         let base = s.configuration();
-        let mut seed = 7u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rnd = crate::testing::uniform(7);
         let mut worst: f64 = 0.0;
         for _ in 0..4 {
             // translations of order 1e-3 µm, rotations of order 1e-3 rad

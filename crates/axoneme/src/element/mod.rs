@@ -48,6 +48,16 @@ impl Anchor {
     }
 }
 
+/// The four nodes of an element between two anchors: `a`'s two, then `b`'s.
+pub(crate) fn anchor_nodes(a: &Anchor, b: &Anchor) -> [usize; 4] {
+    [a.nodes[0], a.nodes[1], b.nodes[0], b.nodes[1]]
+}
+
+/// The interpolation weights of [`anchor_nodes`], in the same order.
+pub(crate) fn anchor_weights(a: &Anchor, b: &Anchor) -> [f64; 4] {
+    [a.weights[0], a.weights[1], b.weights[0], b.weights[1]]
+}
+
 /// Unit vector of `d` and the derivative of that unit vector, `(I - t tᵀ)/|d|`.
 pub(crate) fn unit_and_projector(d: Vector3<f64>) -> (Vector3<f64>, Matrix3<f64>) {
     let l = d.norm();

@@ -15,7 +15,7 @@
 //! invariant under rigid motion. The tangent is exact, its spin-spin part `k δ d·∇²t` in closed
 //! form too.
 
-use super::{Anchor, unit_and_projector};
+use super::{Anchor, anchor_nodes, anchor_weights, unit_and_projector};
 use crate::rotation::skew;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
@@ -55,21 +55,11 @@ struct Geometry {
 impl SlidingLink {
     /// The four node slots: filament m's element ends, then filament m+1's.
     pub fn nodes(&self) -> [usize; 4] {
-        [
-            self.a.nodes[0],
-            self.a.nodes[1],
-            self.b.nodes[0],
-            self.b.nodes[1],
-        ]
+        anchor_nodes(&self.a, &self.b)
     }
 
     fn weights(&self) -> [f64; 4] {
-        [
-            self.a.weights[0],
-            self.a.weights[1],
-            self.b.weights[0],
-            self.b.weights[1],
-        ]
+        anchor_weights(&self.a, &self.b)
     }
 
     fn geometry(&self, x: &[Vector3<f64>], r: &[Rotation3<f64>]) -> Geometry {

@@ -5,7 +5,7 @@
 //! the tangent adds the geometric stiffness of a string under tension:
 //! `K = k n nᵀ + (T/ℓ)(I - n nᵀ)`. Both depend on lengths only, so rigid motions produce no force.
 
-use super::{Anchor, LocalMatrix, LocalVector};
+use super::{Anchor, LocalMatrix, LocalVector, anchor_nodes};
 use nalgebra::{Matrix3, Vector3};
 
 /// An axial spring between two anchors (nexin link, radial spoke, membrane link, membrane bond).
@@ -24,12 +24,7 @@ pub struct Spring {
 impl Spring {
     /// The four node slots (`a.nodes`, `b.nodes`), each with 3 translational DOFs.
     pub fn nodes(&self) -> [usize; 4] {
-        [
-            self.a.nodes[0],
-            self.a.nodes[1],
-            self.b.nodes[0],
-            self.b.nodes[1],
-        ]
+        anchor_nodes(&self.a, &self.b)
     }
 
     fn weights(&self) -> [f64; 4] {

@@ -17,7 +17,7 @@
 //! spatial, `R ← exp(δφ) R`) the force is `k Dᵀ g` and the tangent, exact for that update,
 //! `k DᵀD` plus, on each triad's own spin, `k w_i ((g·a_i) I - a_i gᵀ)`.
 
-use super::Anchor;
+use super::{Anchor, anchor_nodes};
 use crate::rotation::skew;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3};
 
@@ -43,12 +43,7 @@ pub struct Tie {
 impl Tie {
     /// The node slots: microtubule element ends (frame), then membrane nodes (point).
     pub fn nodes(&self) -> [usize; 4] {
-        [
-            self.a.nodes[0],
-            self.a.nodes[1],
-            self.b.nodes[0],
-            self.b.nodes[1],
-        ]
+        anchor_nodes(&self.a, &self.b)
     }
 
     /// A tie stress free at `(x, r)`: the arms are the current offset `q - p` in each node's
