@@ -17,15 +17,12 @@ fn rft_loads(ax: &Axoneme) -> Vec<CentrelineLoad> {
 }
 
 fn beating(ax: &Axoneme) -> DyneinForcing {
-    let mut d = DyneinForcing::off(ax.station_count());
-    d.angular_frequency = 2.0 * std::f64::consts::PI * 15.0;
     // every pair with its in-plane sliding weight (a large beat: tip angle about 0.4 rad)
-    for (m, w) in d.waves.iter_mut().enumerate() {
-        w.amplitude
-            .fill(6e-4 * metachron_axoneme::fit::pair_weight(m));
-        w.wavenumber = std::f64::consts::PI / ax.config().geometry.length;
-    }
-    d
+    metachron_axoneme::fit::in_plane_wave(
+        &vec![6e-4; ax.station_count()],
+        std::f64::consts::PI / ax.config().geometry.length,
+        2.0 * std::f64::consts::PI * 15.0,
+    )
 }
 
 fn bench(c: &mut Criterion) {

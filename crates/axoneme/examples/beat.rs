@@ -51,16 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             println!("forcing: [dynein] of {path}");
             forcing
         }
-        None => {
-            let mut dynein = DyneinForcing::off(n);
-            dynein.angular_frequency = 2.0 * PI * 15.0;
-            for (m, w) in dynein.waves.iter_mut().enumerate() {
-                w.amplitude
-                    .fill(6e-4 * metachron_axoneme::fit::pair_weight(m));
-                w.wavenumber = PI / l;
-            }
-            dynein
-        }
+        None => metachron_axoneme::fit::in_plane_wave(&vec![6e-4; n], PI / l, 2.0 * PI * 15.0),
     };
     let f_beat = dynein.angular_frequency / (2.0 * PI);
     ax.set_dynein(&dynein)?;

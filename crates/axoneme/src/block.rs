@@ -113,12 +113,13 @@ impl BlockLayout {
         }
     }
 
-    /// Scratch for the in-place LU and solves of the largest block with `rhs` columns.
-    fn scratch(&self, rhs: usize) -> MemBuffer {
+    /// Scratch for the in-place LU of the largest block and solves with `rhs` columns
+    /// (`None`: as many as the largest block, for the `X_b`).
+    fn scratch(&self, rhs: Option<usize>) -> MemBuffer {
         let m = (0..self.blocks()).map(|b| self.size(b)).max().unwrap_or(0);
         MemBuffer::new(StackReq::any_of(&[
             lu_in_place_scratch::<usize, f64>(m, m, Par::Seq, Default::default()),
-            solve_in_place_scratch::<usize, f64>(m, rhs.max(1), Par::Seq),
+            solve_in_place_scratch::<usize, f64>(m, rhs.unwrap_or(m).max(1), Par::Seq),
         ]))
     }
 
@@ -128,8 +129,7 @@ impl BlockLayout {
     /// factorisation for [`BlockLayout::solve`] until it is assembled again.
     pub(crate) fn factorise(&self, storage: &mut [f64]) -> BlockFactor {
         let nb = self.blocks();
-        let max = (0..nb).map(|b| self.size(b)).max().unwrap_or(0);
-        let mut buffer = self.scratch(max);
+        let mut buffer = self.scratch(None);
         let mut perms = Vec::with_capacity(nb);
         // the diagonal blocks come first, then the off-diagonal ones
         let split = self.l_start.first().copied().unwrap_or(self.storage_len);
@@ -179,7 +179,7 @@ impl BlockLayout {
     /// [`BlockLayout::factorise`] left in `storage`.
     pub(crate) fn solve(&self, factor: &BlockFactor, storage: &[f64], rhs: &mut [f64]) {
         let nb = self.blocks();
-        let mut buffer = self.scratch(1);
+        let mut buffer = self.scratch(Some(1));
         let block = |start: usize, rows: usize, cols: usize| -> MatRef<'_, f64> {
             MatRef::from_column_major_slice(&storage[start..start + rows * cols], rows, cols)
         };

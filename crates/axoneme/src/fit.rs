@@ -41,6 +41,22 @@ pub fn pair_weight(m: usize) -> f64 {
     (2.0 * PI * (m as f64 + 0.5) / PAIRS as f64).sin()
 }
 
+/// Eq. 12 bending in the beat plane: every pair m with the amplitude `w_m profile` at the
+/// beam nodes (N/m, see [`pair_weight`]), one wavenumber (rad/m), phase 0, at angular
+/// frequency `omega` (rad/s).
+pub fn in_plane_wave(profile: &[f64], wavenumber: f64, omega: f64) -> DyneinForcing {
+    DyneinForcing {
+        angular_frequency: omega,
+        waves: (0..PAIRS)
+            .map(|m| DyneinWave {
+                amplitude: profile.iter().map(|p| p * pair_weight(m)).collect(),
+                wavenumber,
+                phase: 0.0,
+            })
+            .collect(),
+    }
+}
+
 /// The fluid that loads the centreline: given the time (s), centreline positions (m) and
 /// velocities (m/s), fill one [`CentrelineLoad`] per station. An `Err` stops the simulation.
 pub trait CentrelineFluid: Sync {
@@ -167,16 +183,7 @@ impl BeatParameters {
         let profile: Vec<f64> = (0..nodes)
             .map(|i| spline.eval(length * i as f64 / (nodes - 1) as f64))
             .collect();
-        Ok(DyneinForcing {
-            angular_frequency: omega,
-            waves: (0..PAIRS)
-                .map(|m| DyneinWave {
-                    amplitude: profile.iter().map(|p| p * pair_weight(m)).collect(),
-                    wavenumber: self.wavenumber,
-                    phase: 0.0,
-                })
-                .collect(),
-        })
+        Ok(in_plane_wave(&profile, self.wavenumber, omega))
     }
 
     /// Scaled unknowns of the fit: knots / 1e-4 N/m, k L, ψ.

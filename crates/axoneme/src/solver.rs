@@ -78,15 +78,9 @@ impl NewtonParameters {
         force <= self.force_tolerance && moment <= self.moment_tolerance
     }
 
+    /// Whether every correction is within its tolerance.
     fn converged(&self, delta: &[f64], rot: &[bool]) -> bool {
-        let dt = self.displacement_tolerance / units::LENGTH;
-        delta.iter().zip(rot).all(|(d, r)| {
-            if *r {
-                d.abs() <= self.rotation_tolerance
-            } else {
-                d.abs() <= dt
-            }
-        })
+        self.scaled_size(delta, rot) <= 1.0
     }
 }
 
@@ -490,11 +484,12 @@ impl Bdf2 {
             }
             structure.apply_increment(&rhs);
             report.iterations += 1;
-            if self.newton.converged(&rhs, &rot) {
+            // the largest correction in units of its tolerance (converged at 1)
+            let size = self.newton.scaled_size(&rhs, &rot);
+            if size <= 1.0 {
                 converged = true;
                 break;
             }
-            let size = self.newton.scaled_size(&rhs, &rot);
             // the error left after this correction, estimated from the contraction ρ of the
             // last two (Hairer & Wanner IV.8): ρ/(1-ρ) |δ| within the tolerances
             if let Some(prev) = previous {

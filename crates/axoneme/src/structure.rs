@@ -1263,7 +1263,7 @@ impl Structure {
 #[cfg(test)]
 mod tangent_tests {
     use super::Structure;
-    use crate::{Axoneme, AxonemeConfig, CentrelineLoad, DyneinForcing, NewtonParameters};
+    use crate::{Axoneme, AxonemeConfig, CentrelineLoad, NewtonParameters};
     use std::f64::consts::PI;
 
     /// The assembled tangent (elements, drag and mass terms) is the Jacobian of the assembled
@@ -1277,13 +1277,12 @@ mod tangent_tests {
         let l = config.geometry.length;
         ax.set_centreline_loads(&CentrelineLoad::isotropic_drag(2.4e-3, l, n))
             .unwrap();
-        let mut dynein = DyneinForcing::off(n);
-        dynein.angular_frequency = 2.0 * PI * 15.0;
-        for (m, w) in dynein.waves.iter_mut().enumerate() {
-            w.amplitude.fill(6e-4 * crate::fit::pair_weight(m));
-            w.wavenumber = PI / l;
-        }
-        ax.set_dynein(&dynein).unwrap();
+        ax.set_dynein(&crate::fit::in_plane_wave(
+            &vec![6e-4; n],
+            PI / l,
+            2.0 * PI * 15.0,
+        ))
+        .unwrap();
         ax.solve_static(0.02, 4, &NewtonParameters::default())
             .unwrap();
         let s = ax.structure_mut();

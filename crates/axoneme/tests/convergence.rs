@@ -15,14 +15,11 @@ use std::f64::consts::PI;
 fn travelling_wave(ax: &Axoneme, amplitude: f64) -> DyneinForcing {
     // every pair with its in-plane sliding weight: a bend in the x-y plane; half a wavelength
     // per cilium length
-    let mut d = DyneinForcing::off(ax.station_count());
-    d.angular_frequency = 2.0 * PI * 15.0;
-    for (m, w) in d.waves.iter_mut().enumerate() {
-        w.amplitude
-            .fill(amplitude * (2.0 * PI * (m as f64 + 0.5) / 9.0).sin());
-        w.wavenumber = PI / ax.config().geometry.length;
-    }
-    d
+    metachron_axoneme::fit::in_plane_wave(
+        &vec![amplitude; ax.station_count()],
+        PI / ax.config().geometry.length,
+        2.0 * PI * 15.0,
+    )
 }
 
 #[test]

@@ -76,9 +76,19 @@ impl Tie {
 
     /// The gap `g = q - p - a` (µm); zero in the reference state.
     pub fn gap(&self, x: &[Vector3<f64>], r: &[Rotation3<f64>]) -> Vector3<f64> {
+        self.arms_and_gap(x, r).1
+    }
+
+    /// The current arms `R_i d_i` and the gap.
+    fn arms_and_gap(
+        &self,
+        x: &[Vector3<f64>],
+        r: &[Rotation3<f64>],
+    ) -> ([Vector3<f64>; 2], Vector3<f64>) {
         let arms = self.current_arms(r);
         let w = self.a.weights;
-        Self::point(&self.b, x) - Self::point(&self.a, x) - arms[0] * w[0] - arms[1] * w[1]
+        let g = Self::point(&self.b, x) - Self::point(&self.a, x) - arms[0] * w[0] - arms[1] * w[1];
+        (arms, g)
     }
 
     /// Internal force and tangent on the 18 local DOFs.
@@ -89,10 +99,8 @@ impl Tie {
         tangent: Option<&mut TieMatrix>,
     ) -> TieVector {
         let k = self.stiffness;
-        let arms = self.current_arms(r);
-        let w = self.a.weights;
-        let v = self.b.weights;
-        let g = Self::point(&self.b, x) - Self::point(&self.a, x) - arms[0] * w[0] - arms[1] * w[1];
+        let (arms, g) = self.arms_and_gap(x, r);
+        let (w, v) = (self.a.weights, self.b.weights);
         // D, block by block (3 × 3), in slot order
         let blocks: [Matrix3<f64>; 6] = [
             Matrix3::identity() * -w[0],
