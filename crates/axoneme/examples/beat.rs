@@ -3,8 +3,9 @@
 //! step count of the paper's explicit RK2(3) on a short window, extrapolated to a beat.
 //!
 //! `cargo run --release -p metachron-axoneme --example beat -- [steps_per_beat] [beats] [newton] [forcing]`
-//! with `newton` = `full` (default: a fresh Jacobian every iteration) or `modified` (the
-//! factorised Jacobian is kept while it contracts the corrections), and `forcing` a TOML file
+//! with `newton` = `step` (default: a step's first Jacobian is kept while it contracts the
+//! corrections by 10 times), `full` (a fresh Jacobian every iteration) or `modified` (the
+//! Jacobian is also kept across steps), and `forcing` a TOML file
 //! whose `[dynein]` table replaces the travelling wave, e.g. the fitted beat of
 //! `fmu/axoneme/resources/single/config.toml`.
 //! Set `RAYON_NUM_THREADS=1` to time one core.
@@ -20,10 +21,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let steps: usize = args.next().map(|a| a.parse()).transpose()?.unwrap_or(200);
     let beats: f64 = args.next().map(|a| a.parse()).transpose()?.unwrap_or(1.0);
-    let reuse = match args.next().as_deref() {
-        None | Some("full") => false,
-        Some("modified") => true,
-        Some(other) => return Err(format!("newton must be modified or full, not {other}").into()),
+    let mode = args.next().unwrap_or_else(|| "step".into());
+    let (reuse, newton) = match mode.as_str() {
+        "step" => (false, NewtonParameters::default()),
+        "full" => (
+            false,
+            NewtonParameters {
+                jacobian_contraction: 0.0,
+                ..NewtonParameters::default()
+            },
+        ),
+        "modified" => (true, NewtonParameters::default()),
+        other => return Err(format!("newton must be step, full or modified, not {other}").into()),
     };
     let forcing = args.next();
     let config = AxonemeConfig::paper();
@@ -66,7 +75,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let period = 1.0 / f_beat;
     let total = (steps as f64 * beats).round() as usize;
     let dt = period / steps as f64;
-    let mut bdf = Bdf2::new(NewtonParameters::default())?.with_tangent_reuse(reuse);
+    let mut bdf = Bdf2::new(newton)?.with_tangent_reuse(reuse);
     let start = Instant::now();
     let (mut its, mut facts) = (0, 0);
     let mut max_tip: f64 = 0.0;
@@ -78,8 +87,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let wall = start.elapsed().as_secs_f64();
     println!(
-        "BDF2 ({} Newton): {total} steps ({steps} per beat), {its} Newton iterations, {facts} factorisations, {wall:.2} s wall = {:.2} s per beat; max |tip y| = {:.3e} m",
-        if reuse { "modified" } else { "full" },
+        "BDF2 ({mode} Newton): {total} steps ({steps} per beat), {its} Newton iterations, {facts} factorisations, {wall:.2} s wall = {:.2} s per beat; max |tip y| = {:.3e} m",
         wall / beats,
         max_tip
     );

@@ -41,7 +41,7 @@ use crate::error::{AxonemeError, Result};
 use crate::section::BeamSection;
 use crate::solver::{Bdf2, NewtonParameters, SolveReport};
 use crate::spline::CubicSpline;
-use crate::structure::{NodalLoad, Structure};
+use crate::structure::{NodalLoad, Parent, Structure};
 use crate::units;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -311,6 +311,19 @@ impl Axoneme {
                 });
             }
         }
+        // Newton corrections along the filaments from the base; each ring node turns with
+        // the doublet it is tied to (membrane) or with the central pair (sheath)
+        let mut parents = vec![None; s.node_count()];
+        for i in 1..=n {
+            for b in &beam_nodes {
+                parents[b[i]] = Some(Parent::Chain(b[i - 1]));
+            }
+            for m in 0..DOUBLETS {
+                parents[membrane_nodes[i][m]] = Some(Parent::Carrier(beam_nodes[m][i]));
+                parents[sheath_nodes[i][m]] = Some(Parent::Carrier(beam_nodes[DOUBLETS][i]));
+            }
+        }
+        s.set_correction_parents(parents)?;
         // nodes were added station by station: a block-tridiagonal tangent
         let per_station = MICROTUBULES + 2 * DOUBLETS;
         s.set_node_stations((0..s.node_count()).map(|k| k / per_station).collect())?;

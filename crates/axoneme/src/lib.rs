@@ -71,7 +71,7 @@ pub use axoneme::{Axoneme, AxonemeState, CentrelineLoad, slender_body_drag};
 pub use config::{AxonemeConfig, DyneinForcing, DyneinWave};
 pub use error::{AxonemeError, Result};
 pub use solver::{Bdf2, Bdf2History, NewtonParameters, Rk23, Rk23Parameters, SolveReport};
-pub use structure::{NodalLoad, Structure};
+pub use structure::{NodalLoad, Parent, Structure};
 
 /// Helpers of the unit tests.
 #[cfg(test)]

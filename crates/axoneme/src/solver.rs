@@ -28,6 +28,20 @@ pub struct NewtonParameters {
     pub force_tolerance: f64,
     /// ... and the largest nodal moment residual below this (N·m).
     pub moment_tolerance: f64,
+    /// Keeping the Jacobian (BDF2 steps): the factorisation of a step's first iteration is
+    /// kept for its next iterations (chord iterations, about 0.6 ms against 7 ms for a fresh
+    /// Jacobian on the axoneme) while each correction is at most this fraction of the one
+    /// before; a correction that contracts less gets a fresh Jacobian for the next
+    /// iteration. `0` is full Newton (a fresh Jacobian every iteration). Default 0.1: on the
+    /// fitted beat at 80 steps per beat it gives 1.7 factorisations per step against 3.1
+    /// for full Newton (`docs/axoneme.md`, "Speed of one beat"). A step that fails with a
+    /// kept Jacobian is tried again with full Newton before it is split. Must lie in [0, 1).
+    #[serde(default = "default_jacobian_contraction")]
+    pub jacobian_contraction: f64,
+}
+
+fn default_jacobian_contraction() -> f64 {
+    0.1
 }
 
 impl Default for NewtonParameters {
@@ -38,6 +52,7 @@ impl Default for NewtonParameters {
             rotation_tolerance: 1e-7,
             force_tolerance: 1e-23,
             moment_tolerance: 1e-29,
+            jacobian_contraction: default_jacobian_contraction(),
         }
     }
 }
@@ -55,6 +70,13 @@ impl NewtonParameters {
         positive("rotation_tolerance", self.rotation_tolerance)?;
         positive("force_tolerance", self.force_tolerance)?;
         positive("moment_tolerance", self.moment_tolerance)?;
+        if !(0.0..1.0).contains(&self.jacobian_contraction) {
+            return Err(AxonemeError::InvalidParameter {
+                name: "jacobian_contraction",
+                value: self.jacobian_contraction,
+                reason: "must lie in [0, 1)",
+            });
+        }
         Ok(())
     }
 
@@ -308,13 +330,13 @@ impl Bdf2 {
         })
     }
 
-    /// Whether the factorised Jacobian is kept across iterations and steps (modified Newton,
-    /// default `false`). It is rebuilt when the step size changes, when an iteration contracts
-    /// the correction by less than a factor 4, or when a step fails with it. With the
-    /// block-tridiagonal factorisation of the axoneme (about 6 ms, less than one tangent
-    /// assembly) full Newton is the faster choice: on the beat of the `beat` example it needs
-    /// 3.3 iterations per step against 8 modified iterations with 3 refreshes. Full Newton
-    /// also makes a step a function of the state and history alone (exact FMU restores).
+    /// Whether the factorised Jacobian is also kept across steps (modified Newton, default
+    /// `false`). It is rebuilt when the step size changes, when a correction contracts less
+    /// than [`NewtonParameters::jacobian_contraction`] says, or when a step fails with it.
+    /// On the axoneme the first iteration of a step needs a fresh Jacobian (the predictor's
+    /// state is far from the last one), so this is slower than the default, which keeps it
+    /// within a step only. That default also makes a step a function of the state and
+    /// history alone (exact FMU restores).
     pub fn with_tangent_reuse(mut self, reuse: bool) -> Self {
         self.reuse_tangent = reuse;
         self
@@ -350,9 +372,11 @@ impl Bdf2 {
         step: f64,
         depth: usize,
     ) -> Result<SolveReport> {
-        let attempt = match self.try_step(structure, time, step, self.reuse_tangent) {
-            Err(AxonemeError::NewtonDiverged { .. }) if self.reuse_tangent => {
-                self.try_step(structure, time, step, false)
+        let kept = self.reuse_tangent || self.newton.jacobian_contraction > 0.0;
+        let attempt = match self.try_step(structure, time, step, self.reuse_tangent, kept) {
+            // a kept Jacobian failed: full Newton before splitting
+            Err(AxonemeError::NewtonDiverged { .. }) if kept => {
+                self.try_step(structure, time, step, false, false)
             }
             other => other,
         };
@@ -387,6 +411,7 @@ impl Bdf2 {
         time: f64,
         step: f64,
         reuse: bool,
+        keep_in_step: bool,
     ) -> Result<SolveReport> {
         structure.ensure_dofs();
         let h = step / units::TIME;
@@ -438,8 +463,11 @@ impl Bdf2 {
         };
         let mut converged = false;
         let coeffs = (cv * ca, cv);
-        // modified Newton: keep the factorised Jacobian while it contracts the corrections
+        // keep the factorised Jacobian while it contracts the corrections: within the step
+        // (`keep_in_step`, after its first factorisation) and across steps (`reuse`)
         let mut fresh_needed = !(reuse && structure.factor_coefficients() == Some(coeffs));
+        let mut factorised = false;
+        let contraction = self.newton.jacobian_contraction;
         let mut previous: Option<f64> = None;
         let mut first_size: Option<f64> = None;
         let mut initial: Option<f64> = None;
@@ -448,7 +476,7 @@ impl Bdf2 {
             let v1 = velocity_of(&delta);
             let a1 = accel_of(&v1);
             structure.scatter_velocity(&v1);
-            let refresh = fresh_needed || !reuse;
+            let refresh = fresh_needed || !(reuse || (keep_in_step && factorised));
             structure.assemble(t1, refresh, coeffs.0, coeffs.1, &mut asm)?;
             let mut rhs: Vec<f64> = (0..n)
                 .map(|g| asm.external[g] - asm.internal[g] - mass[g] * a1[g])
@@ -460,7 +488,7 @@ impl Bdf2 {
             // retries the step with full Newton)
             match initial {
                 None => initial = Some(fr),
-                Some(r0) if reuse && fr > 100.0 * r0 => break,
+                Some(r0) if !refresh && fr > 100.0 * r0 => break,
                 _ => {}
             }
             if !all_finite(&rhs) {
@@ -478,11 +506,12 @@ impl Bdf2 {
                 }
                 report.factorisations += 1;
                 fresh_needed = false;
+                factorised = true;
             }
             if structure.solve_with_factor(&mut rhs, time).is_err() {
                 break;
             }
-            structure.apply_increment(&rhs);
+            structure.apply_correction(&rhs);
             report.iterations += 1;
             // the largest correction in units of its tolerance (converged at 1)
             let size = self.newton.scaled_size(&rhs, &rot);
@@ -501,7 +530,7 @@ impl Bdf2 {
             }
             if let Some(prev) = previous
                 && !refresh
-                && size > 0.25 * prev
+                && size > contraction * prev
             {
                 fresh_needed = true;
             }
