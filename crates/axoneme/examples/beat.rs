@@ -3,8 +3,8 @@
 //! step count of the paper's explicit RK2(3) on a short window, extrapolated to a beat.
 //!
 //! `cargo run --release -p metachron-axoneme --example beat -- [steps_per_beat] [beats] [newton] [forcing]`
-//! with `newton` = `step` (default: a step's first Jacobian is kept while it contracts the
-//! corrections by 10 times), `full` (a fresh Jacobian every iteration) or `modified` (the
+//! with `newton` = `step` (default: a step's first Jacobian is kept while it halves the
+//! corrections), `full` (a fresh Jacobian every iteration) or `modified` (the
 //! Jacobian is also kept across steps), and `forcing` a TOML file
 //! whose `[dynein]` table replaces the travelling wave, e.g. the fitted beat of
 //! `fmu/axoneme/resources/single/config.toml`.

@@ -14,10 +14,16 @@
 //! - the phase origin of the observation, `φ_obs = ωt + ψ` (the paper's φ = 0 for the single
 //!   cilium fixes the forcing's origin; the observed beat's origin is arbitrary).
 //!
+//! The per-pair refinement ([`BeatParameters::per_pair`]) frees what the paper fits pair by
+//! pair: `a^(m)(s) = (w_m + b_m) P(s)` with an amplitude correction `b_m` of every pair (pair
+//! 4, whose `w_4 = 0` does no in-plane sliding, can then act), and a wavenumber `k^(m)` of
+//! every pair; the spline shape `P` stays shared.
+//!
 //! The minimisation is Levenberg-Marquardt on the residual vector (centreline minus observed
 //! shape at every sample time and station, in units of L) with forward-difference Jacobians,
 //! whose columns are simulated in parallel. A simulation that fails (Newton diverges: the
-//! structure buckles) rejects the trial step like a cost increase.
+//! structure buckles) rejects the trial step like a cost increase; a Jacobian column whose
+//! forward and backward perturbations both fail holds its unknown for that iteration.
 
 use crate::axoneme::{Axoneme, CentrelineLoad};
 use crate::config::{AxonemeConfig, DyneinForcing, DyneinWave};
@@ -34,6 +40,10 @@ const PAIRS: usize = 9;
 
 /// Scale of the knot amplitudes in the fit's unknowns (N/m).
 const FORCE_SCALE: f64 = 1e-4;
+
+/// Bound `K_MAX` of the per-pair `|k^(m)| L`: two wavelengths per length (10 elements per
+/// wavelength at the default n_B = 20).
+const PAIR_WAVENUMBER_BOUND: f64 = 4.0 * PI;
 
 /// Weight `w_m = sin(2π(m + ½)/9)` of pair m for bending in the beat plane: proportional to
 /// the sliding between doublets m and m+1 when the axoneme bends towards +y.
@@ -164,12 +174,53 @@ pub struct BeatParameters {
     pub wavenumber: f64,
     /// Phase origin of the observation `ψ`, `φ_obs = ωt + ψ` (rad).
     pub phase_shift: f64,
+    /// Per-pair refinement (module docs): empty, or the amplitude corrections `b_m` of the 9
+    /// pairs, `a^(m) = (w_m + b_m) P(s)`.
+    pub pair_amplitudes: Vec<f64>,
+    /// Empty, or the wavenumbers `k^(m)` of the 9 pairs (rad/m), which then replace
+    /// `wavenumber`. Set together with `pair_amplitudes`.
+    pub pair_wavenumbers: Vec<f64>,
 }
 
 impl BeatParameters {
+    /// The reduced parameters (no per-pair refinement).
+    pub fn reduced(knots: Vec<f64>, wavenumber: f64, phase_shift: f64) -> Self {
+        BeatParameters {
+            knots,
+            wavenumber,
+            phase_shift,
+            pair_amplitudes: Vec::new(),
+            pair_wavenumbers: Vec::new(),
+        }
+    }
+
+    /// These parameters with the per-pair refinement started at the same forcing
+    /// (`b_m = 0`, `k^(m) = k`), for a fit of the paper's `a^(m)`, `k^(m)`.
+    pub fn per_pair(&self) -> Self {
+        BeatParameters {
+            pair_amplitudes: vec![0.0; PAIRS],
+            pair_wavenumbers: vec![self.wavenumber; PAIRS],
+            ..self.clone()
+        }
+    }
+
+    /// Whether the per-pair refinement is on.
+    pub fn is_per_pair(&self) -> bool {
+        !self.pair_amplitudes.is_empty()
+    }
+
     /// The dynein forcing of eq. 12 on the `nodes` = n_B + 1 beam nodes of a cilium of
     /// `length` (m), at angular frequency `omega` (rad/s); every φ^(m) = 0.
     pub fn forcing(&self, nodes: usize, length: f64, omega: f64) -> Result<DyneinForcing> {
+        let refined = self.is_per_pair();
+        if refined && (self.pair_amplitudes.len() != PAIRS || self.pair_wavenumbers.len() != PAIRS)
+        {
+            return Err(AxonemeError::LengthMismatch {
+                name: "per-pair amplitudes and wavenumbers",
+                expected: PAIRS,
+                actual: self.pair_amplitudes.len().min(self.pair_wavenumbers.len()),
+            });
+        }
         let k = self.knots.len();
         let knots: Vec<f64> = (0..k)
             .map(|i| length * i as f64 / (k.max(2) - 1) as f64)
@@ -183,23 +234,58 @@ impl BeatParameters {
         let profile: Vec<f64> = (0..nodes)
             .map(|i| spline.eval(length * i as f64 / (nodes - 1) as f64))
             .collect();
-        Ok(in_plane_wave(&profile, self.wavenumber, omega))
+        let mut forcing = in_plane_wave(&profile, self.wavenumber, omega);
+        if refined {
+            for (m, wave) in forcing.waves.iter_mut().enumerate() {
+                let weight = pair_weight(m) + self.pair_amplitudes[m];
+                wave.amplitude = profile.iter().map(|p| p * weight).collect();
+                wave.wavenumber = self.pair_wavenumbers[m];
+            }
+        }
+        Ok(forcing)
     }
 
-    /// Scaled unknowns of the fit: knots / 1e-4 N/m, k L, ψ.
+    /// Scaled unknowns of the fit: knots / 1e-4 N/m, then k L (reduced) or the b_m and
+    /// `atanh(k^(m) L / K_MAX)` (per pair: the wavenumbers stay within ±2 wavelengths per
+    /// length, resolved by the mesh; a pair with almost no force, such as pair 4 at the start,
+    /// otherwise gets a step as large as its damping allows), then ψ.
     fn to_unknowns(&self, length: f64) -> Vec<f64> {
         let mut u: Vec<f64> = self.knots.iter().map(|v| v / FORCE_SCALE).collect();
-        u.push(self.wavenumber * length);
+        if self.is_per_pair() {
+            u.extend(&self.pair_amplitudes);
+            u.extend(self.pair_wavenumbers.iter().map(|k| {
+                (k * length / PAIR_WAVENUMBER_BOUND)
+                    .clamp(-0.999, 0.999)
+                    .atanh()
+            }));
+        } else {
+            u.push(self.wavenumber * length);
+        }
         u.push(self.phase_shift);
         u
     }
 
-    fn from_unknowns(u: &[f64], length: f64) -> Self {
-        let k = u.len() - 2;
-        BeatParameters {
-            knots: u[..k].iter().map(|v| v * FORCE_SCALE).collect(),
-            wavenumber: u[k] / length,
-            phase_shift: u[k + 1].rem_euclid(2.0 * PI),
+    /// The parameters of unknowns `u` laid out like those of `self`.
+    fn from_unknowns(&self, u: &[f64], length: f64) -> Self {
+        let extra = if self.is_per_pair() { 2 * PAIRS } else { 1 };
+        let k = u.len() - extra - 1;
+        let knots = u[..k].iter().map(|v| v * FORCE_SCALE).collect();
+        let phase_shift = u[u.len() - 1].rem_euclid(2.0 * PI);
+        if self.is_per_pair() {
+            let pair_wavenumbers: Vec<f64> = u[k + PAIRS..k + 2 * PAIRS]
+                .iter()
+                .map(|v| PAIR_WAVENUMBER_BOUND * v.tanh() / length)
+                .collect();
+            BeatParameters {
+                knots,
+                // the mean, for reports; the forcing uses the k^(m)
+                wavenumber: pair_wavenumbers.iter().sum::<f64>() / PAIRS as f64,
+                phase_shift,
+                pair_amplitudes: u[k..k + PAIRS].to_vec(),
+                pair_wavenumbers,
+            }
+        } else {
+            BeatParameters::reduced(knots, u[k] / length, phase_shift)
         }
     }
 }
@@ -384,7 +470,7 @@ pub fn fit(
     let omega = setup.angular_frequency;
     let nodes = setup.config.elements_per_microtubule + 1;
     let simulate = |u: &[f64]| -> Result<(SimulatedCycle, Vec<f64>)> {
-        let p = BeatParameters::from_unknowns(u, length);
+        let p = initial.from_unknowns(u, length);
         let cycle = simulate_cycle(setup, &p.forcing(nodes, length, omega)?, fluid)?;
         let r = residuals(&cycle, target, length, omega, p.phase_shift);
         Ok((cycle, r))
@@ -403,14 +489,14 @@ pub fn fit(
         rms: history[0],
         damping: lambda,
         simulations,
-        parameters: BeatParameters::from_unknowns(&u, length),
+        parameters: initial.from_unknowns(&u, length),
     });
     let mut iterations = 0;
     let mut stop = FitStop::MaxIterations;
     let h = 1e-2;
     'outer: while iterations < max_iterations {
         // Jacobian: forcing columns simulated in parallel, the phase column from the cycle.
-        let columns: Vec<Result<Vec<f64>>> = (0..n - 1)
+        let columns: Vec<std::result::Result<Vec<f64>, usize>> = (0..n - 1)
             .into_par_iter()
             .map(|j| {
                 let mut up = u.clone();
@@ -418,10 +504,15 @@ pub fn fit(
                 match simulate(&up) {
                     Ok((_, rp)) => Ok(rp.iter().zip(&r).map(|(a, b)| (a - b) / h).collect()),
                     Err(_) => {
-                        // beyond a stability limit: backward difference
+                        // beyond a stability limit: backward difference; failing both ways,
+                        // the unknown is held for this iteration (a zero column)
                         up[j] = u[j] - h;
-                        let (_, rm) = simulate(&up)?;
-                        Ok(r.iter().zip(&rm).map(|(a, b)| (a - b) / h).collect())
+                        match simulate(&up) {
+                            Ok((_, rm)) => {
+                                Ok(r.iter().zip(&rm).map(|(a, b)| (a - b) / h).collect())
+                            }
+                            Err(_) => Err(r.len()),
+                        }
                     }
                 }
             })
@@ -432,8 +523,10 @@ pub fn fit(
         let m = r.len();
         let mut jac = DMatrix::<f64>::zeros(m, n);
         for (j, col) in columns.into_iter().enumerate() {
-            let col = col?;
-            jac.column_mut(j).copy_from_slice(&col);
+            match col {
+                Ok(col) => jac.column_mut(j).copy_from_slice(&col),
+                Err(_) => failed += 2,
+            }
         }
         for i in 0..m {
             jac[(i, n - 1)] = (rp[i] - r[i]) / h;
@@ -468,7 +561,7 @@ pub fn fit(
                         rms,
                         damping: lambda,
                         simulations,
-                        parameters: BeatParameters::from_unknowns(&u, length),
+                        parameters: initial.from_unknowns(&u, length),
                     });
                     if old - rms < relative_tolerance * old {
                         stop = FitStop::Tolerance;
@@ -489,7 +582,7 @@ pub fn fit(
         }
     }
     Ok(FitReport {
-        parameters: BeatParameters::from_unknowns(&u, length),
+        parameters: initial.from_unknowns(&u, length),
         rms: rms_distance(&r),
         cycle,
         iterations,
@@ -498,4 +591,38 @@ pub fn fit(
         history,
         stop,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::BeatParameters;
+
+    /// The unknowns of both layouts give back the parameters (ψ wrapped to [0, 2π)).
+    #[test]
+    fn unknowns_round_trip() {
+        let l = 7e-6;
+        let reduced = BeatParameters::reduced(vec![3e-4, 5e-4, 4e-4], 4e5, 1.5);
+        let mut pair = reduced.per_pair();
+        for m in 0..9 {
+            pair.pair_amplitudes[m] = 0.1 * m as f64 - 0.3;
+            pair.pair_wavenumbers[m] = 4e5 + 1e4 * m as f64;
+        }
+        pair.wavenumber = pair.pair_wavenumbers.iter().sum::<f64>() / 9.0;
+        for p in [reduced, pair] {
+            let u = p.to_unknowns(l);
+            assert_eq!(u.len(), if p.is_per_pair() { 3 + 18 + 1 } else { 3 + 2 });
+            let q = p.from_unknowns(&u, l);
+            let close = |a: &[f64], b: &[f64]| {
+                a.len() == b.len()
+                    && a.iter()
+                        .zip(b)
+                        .all(|(x, y)| (x - y).abs() <= 1e-12 * y.abs().max(1e-12))
+            };
+            assert!(close(&q.knots, &p.knots), "{q:?}");
+            assert!(close(&q.pair_amplitudes, &p.pair_amplitudes), "{q:?}");
+            assert!(close(&q.pair_wavenumbers, &p.pair_wavenumbers), "{q:?}");
+            assert!((q.wavenumber - p.wavenumber).abs() < 1e-9 * p.wavenumber);
+            assert!((q.phase_shift - p.phase_shift).abs() < 1e-15);
+        }
+    }
 }

@@ -29,19 +29,20 @@ pub struct NewtonParameters {
     /// ... and the largest nodal moment residual below this (N·m).
     pub moment_tolerance: f64,
     /// Keeping the Jacobian (BDF2 steps): the factorisation of a step's first iteration is
-    /// kept for its next iterations (chord iterations, about 0.6 ms against 7 ms for a fresh
-    /// Jacobian on the axoneme) while each correction is at most this fraction of the one
-    /// before; a correction that contracts less gets a fresh Jacobian for the next
-    /// iteration. `0` is full Newton (a fresh Jacobian every iteration). Default 0.1: on the
-    /// fitted beat at 80 steps per beat it gives 1.7 factorisations per step against 3.1
-    /// for full Newton (`docs/axoneme.md`, "Speed of one beat"). A step that fails with a
-    /// kept Jacobian is tried again with full Newton before it is split. Must lie in [0, 1).
+    /// kept for its next iterations (chord iterations, about 0.6 ms against 7.5 ms for a
+    /// fresh Jacobian on the axoneme) while each correction is at most this fraction of the
+    /// one before; a correction that contracts less gets a fresh Jacobian for the next
+    /// iteration. `0` is full Newton (a fresh Jacobian every iteration). Default 0.5: on the
+    /// fitted beat at 80 steps per beat it gives 2.4 factorisations and 7.1 iterations per
+    /// step against 4.1 of each for full Newton (`docs/axoneme.md`, "Speed of one beat"). A
+    /// step that fails with a kept Jacobian is tried again with full Newton before it is
+    /// split. Must lie in [0, 1).
     #[serde(default = "default_jacobian_contraction")]
     pub jacobian_contraction: f64,
 }
 
 fn default_jacobian_contraction() -> f64 {
-    0.1
+    0.5
 }
 
 impl Default for NewtonParameters {

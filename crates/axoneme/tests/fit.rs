@@ -70,11 +70,7 @@ fn reduced_parameterisation_spreads_one_profile_over_the_pairs() {
     }
     assert!(pair_weight(4).abs() < 1e-14 && pair_weight(1) > 0.8);
     // two knots: the natural spline is the straight line between them
-    let p = BeatParameters {
-        knots: vec![3e-5, 1e-5],
-        wavenumber: 2.0,
-        phase_shift: 0.0,
-    };
+    let p = BeatParameters::reduced(vec![3e-5, 1e-5], 2.0, 0.0);
     let f = p.forcing(11, L, OMEGA).unwrap();
     assert_eq!(f.waves.len(), 9);
     assert_eq!(f.angular_frequency, OMEGA);
@@ -94,6 +90,40 @@ fn reduced_parameterisation_spreads_one_profile_over_the_pairs() {
         ..p
     };
     assert!(bad.forcing(11, L, OMEGA).is_err());
+}
+
+#[test]
+fn per_pair_refinement_starts_at_the_reduced_forcing_and_acts_pair_by_pair() {
+    let reduced = BeatParameters::reduced(vec![3e-5, 1e-5], 2.0, 0.4);
+    let mut p = reduced.per_pair();
+    assert!(p.is_per_pair() && !reduced.is_per_pair());
+    assert_eq!(
+        p.forcing(11, L, OMEGA).unwrap(),
+        reduced.forcing(11, L, OMEGA).unwrap()
+    );
+    // pair 4 (no in-plane sliding) gets a force, pair 7 another wavenumber
+    p.pair_amplitudes[4] = 0.5;
+    p.pair_wavenumbers[7] = 3.0;
+    let f = p.forcing(11, L, OMEGA).unwrap();
+    let r = reduced.forcing(11, L, OMEGA).unwrap();
+    for m in 0..9 {
+        let w = &f.waves[m];
+        assert_eq!(w.wavenumber, if m == 7 { 3.0 } else { 2.0 });
+        for (i, a) in w.amplitude.iter().enumerate() {
+            let profile = 3e-5 - 2e-5 * i as f64 / 10.0;
+            let expected = if m == 4 {
+                0.5 * profile
+            } else {
+                r.waves[m].amplitude[i]
+            };
+            assert!((a - expected).abs() < 1e-20, "pair {m} node {i}: {a}");
+        }
+    }
+    let short = BeatParameters {
+        pair_wavenumbers: vec![2.0; 8],
+        ..p
+    };
+    assert!(short.forcing(11, L, OMEGA).is_err());
 }
 
 /// A beat given by shapes at an odd number n of equally spaced phases from `phase0`,
@@ -141,11 +171,7 @@ fn fit_recovers_the_parameters_of_a_simulated_beat() {
         samples: 5,
         newton: NewtonParameters::default(),
     };
-    let truth = BeatParameters {
-        knots: vec![9e-5, 3e-5],
-        wavenumber: PI / L,
-        phase_shift: 0.5,
-    };
+    let truth = BeatParameters::reduced(vec![9e-5, 3e-5], PI / L, 0.5);
     let cycle =
         fit::simulate_cycle(&setup, &truth.forcing(7, L, OMEGA).unwrap(), &drag(7)).unwrap();
     let target = SampledBeat {
@@ -162,11 +188,7 @@ fn fit_recovers_the_parameters_of_a_simulated_beat() {
         tip_sweep > 0.01 * L,
         "the target beat barely moves: {tip_sweep} m"
     );
-    let start = BeatParameters {
-        knots: vec![6.6e-5, 4.5e-5],
-        wavenumber: 0.7 * PI / L,
-        phase_shift: 0.3,
-    };
+    let start = BeatParameters::reduced(vec![6.6e-5, 4.5e-5], 0.7 * PI / L, 0.3);
     let mut rms = Vec::new();
     let report = fit::fit(&setup, &target, &start, &drag(7), 6, 1e-9, &mut |p| {
         eprintln!("  iteration {}: RMS {:.3e} L", p.iteration, p.rms);

@@ -3,9 +3,13 @@
 //! Axoneme FMU ships as its default forcing.
 //!
 //! `cargo run --release -p axoneme-fmu --example fit_beat -- [--out DIR] [--iterations N]
-//! [--steps-per-beat N] [--knots K] [--resources DIR]`
+//! [--steps-per-beat N] [--knots K] [--per-pair-iterations N] [--resources DIR]`
 //!
-//! Defaults: `target/fit-beat`, 12 iterations, 40 steps per beat, 5 knots,
+//! The reduced fit (one profile, one wavenumber; `metachron_axoneme::fit`) comes first; with
+//! `--per-pair-iterations N > 0` a second fit from its result frees every pair's amplitude
+//! and wavenumber (the paper's `a^(m)`, `k^(m)`; `BeatParameters::per_pair`).
+//!
+//! Defaults: `target/fit-beat`, 12 iterations, 40 steps per beat, 5 knots, no per-pair fit,
 //! `fmu/axoneme/resources/single` (structure, beat frequency and Newton settings). Writes
 //! `dynein.toml` (the `[dynein]` section of `config.toml`), `fit.csv` (observed and simulated
 //! centreline at every sample time and station) and `beat_fit.png` (observed in grey,
@@ -32,6 +36,7 @@ struct Options {
     iterations: usize,
     steps_per_beat: usize,
     knots: usize,
+    per_pair_iterations: usize,
     resources: PathBuf,
 }
 
@@ -42,6 +47,7 @@ fn options() -> Result<Options, String> {
         iterations: 12,
         steps_per_beat: 40,
         knots: 5,
+        per_pair_iterations: 0,
         resources: root.join("resources/single"),
     };
     let mut args = std::env::args().skip(1);
@@ -56,10 +62,11 @@ fn options() -> Result<Options, String> {
             "--iterations" => o.iterations = count(&value)?,
             "--steps-per-beat" => o.steps_per_beat = count(&value)?,
             "--knots" => o.knots = count(&value)?,
+            "--per-pair-iterations" => o.per_pair_iterations = count(&value)?,
             "--resources" => o.resources = value.into(),
             _ => {
                 return Err(format!(
-                    "unknown option {flag}; options: --out DIR --iterations N --steps-per-beat N --knots K --resources DIR"
+                    "unknown option {flag}; options: --out DIR --iterations N --steps-per-beat N --knots K --per-pair-iterations N --resources DIR"
                 ));
             }
         }
@@ -89,11 +96,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut guesses = Vec::new();
     for k in [0.0, 0.5, 1.0] {
         for amplitude in [3e-4, 6e-4, 9e-4] {
-            guesses.push(BeatParameters {
-                knots: vec![amplitude; o.knots],
-                wavenumber: 2.0 * PI * k / length,
-                phase_shift: 0.0,
-            });
+            guesses.push(BeatParameters::reduced(
+                vec![amplitude; o.knots],
+                2.0 * PI * k / length,
+                0.0,
+            ));
         }
     }
     println!(
@@ -158,17 +165,62 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         1e-3,
         &mut report_progress,
     )?;
-    let p = &report.parameters;
-    let forcing = p.forcing(nodes, length, omega)?;
-    let wall = start.elapsed().as_secs_f64();
     println!(
-        "fit: RMS centreline distance {:.3} % of L after {} iterations, {} simulations ({} failed), {wall:.0} s; stopped: {:?}",
+        "reduced fit: RMS centreline distance {:.3} % of L after {} iterations, {} simulations ({} failed), {:.0} s; stopped: {:?}",
         100.0 * report.rms,
         report.iterations,
         report.simulations,
         report.failed_simulations,
+        start.elapsed().as_secs_f64(),
         report.stop
     );
+    let reduced = report.clone();
+    let report = if o.per_pair_iterations > 0 {
+        let mut per_pair_progress = |p: &FitProgress| {
+            println!(
+                "per-pair iteration {:2}: RMS {:.3} % of L, lambda {:.1e}, {} simulations, {:.0} s; b_m = {:?}, k^(m) L/2pi = {:?}, psi = {:.3}",
+                p.iteration,
+                100.0 * p.rms,
+                p.damping,
+                p.simulations,
+                start.elapsed().as_secs_f64(),
+                p.parameters
+                    .pair_amplitudes
+                    .iter()
+                    .map(|v| format!("{v:.3}"))
+                    .collect::<Vec<_>>(),
+                p.parameters
+                    .pair_wavenumbers
+                    .iter()
+                    .map(|k| format!("{:.3}", k * length / (2.0 * PI)))
+                    .collect::<Vec<_>>(),
+                p.parameters.phase_shift,
+            );
+        };
+        let refined = fit::fit(
+            &setup,
+            &ObservedBeat,
+            &reduced.parameters.per_pair(),
+            &fluid,
+            o.per_pair_iterations,
+            1e-3,
+            &mut per_pair_progress,
+        )?;
+        println!(
+            "per-pair fit: RMS centreline distance {:.3} % of L after {} iterations, {} simulations ({} failed); stopped: {:?}",
+            100.0 * refined.rms,
+            refined.iterations,
+            refined.simulations,
+            refined.failed_simulations,
+            refined.stop
+        );
+        refined
+    } else {
+        report
+    };
+    let p = &report.parameters;
+    let forcing = p.forcing(nodes, length, omega)?;
+    let wall = start.elapsed().as_secs_f64();
     let unforced = fit::simulate_cycle(&setup, &DyneinForcing::off(nodes), &fluid)?;
     let (_, rms_straight) = fit::best_phase_shift(&unforced, &ObservedBeat, length, omega, 72);
     let bound = ObservedBeat.linear_response_bound(setup.samples, nodes - 1);
@@ -178,7 +230,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         100.0 * bound
     );
 
-    write_dynein(&o, &forcing, p, &report, (rms_straight, bound), wall)?;
+    write_dynein(
+        &o,
+        &forcing,
+        p,
+        (&report, &reduced),
+        (rms_straight, bound),
+        wall,
+    )?;
     write_csv(&o, &report.cycle, length, omega, p.phase_shift)?;
     write_png(&o, &report.cycle, length, omega, p.phase_shift, report.rms)?;
     println!(
@@ -192,7 +251,7 @@ fn write_dynein(
     o: &Options,
     forcing: &DyneinForcing,
     p: &BeatParameters,
-    report: &fit::FitReport,
+    (report, reduced): (&fit::FitReport, &fit::FitReport),
     (rms_straight, bound): (f64, f64),
     wall: f64,
 ) -> Result<(), Box<dyn std::error::Error>> {
@@ -203,8 +262,8 @@ fn write_dynein(
     )?;
     writeln!(
         t,
-        "# constant length) by `cargo run --release -p axoneme-fmu --example fit_beat -- --iterations {} --steps-per-beat {} --knots {}`",
-        o.iterations, o.steps_per_beat, o.knots
+        "# constant length) by `cargo run --release -p axoneme-fmu --example fit_beat -- --iterations {} --steps-per-beat {} --knots {} --per-pair-iterations {}`",
+        o.iterations, o.steps_per_beat, o.knots, o.per_pair_iterations
     )?;
     writeln!(
         t,
@@ -215,9 +274,9 @@ fn write_dynein(
         t,
         "# (straight unforced cilium: {:.3} % of L); {} iterations, {} simulations ({} failed), {wall:.0} s;",
         100.0 * rms_straight,
-        report.iterations,
-        report.simulations,
-        report.failed_simulations
+        report.iterations + reduced.iterations * usize::from(p.is_per_pair()),
+        report.simulations + reduced.simulations * usize::from(p.is_per_pair()),
+        report.failed_simulations + reduced.failed_simulations * usize::from(p.is_per_pair())
     )?;
     writeln!(
         t,
@@ -234,11 +293,25 @@ fn write_dynein(
         "# Reduced parameters (metachron_axoneme::fit::BeatParameters): P(s) knots {:?} N/m,",
         p.knots
     )?;
-    writeln!(
-        t,
-        "# k = {:e} rad/m, observation phase origin psi = {:.6} rad; p^(m) = sin(2 pi (m + 1/2) / 9) P(s).",
-        p.wavenumber, p.phase_shift
-    )?;
+    if p.is_per_pair() {
+        writeln!(
+            t,
+            "# per pair (the reduced fit before: RMS {:.3} % of L): a^(m) = (sin(2 pi (m + 1/2) / 9) + b_m) P(s),",
+            100.0 * reduced.rms
+        )?;
+        writeln!(t, "# b_m = {:?},", p.pair_amplitudes)?;
+        writeln!(
+            t,
+            "# k^(m) = {:?} rad/m, observation phase origin psi = {:.6} rad.",
+            p.pair_wavenumbers, p.phase_shift
+        )?;
+    } else {
+        writeln!(
+            t,
+            "# k = {:e} rad/m, observation phase origin psi = {:.6} rad; p^(m) = sin(2 pi (m + 1/2) / 9) P(s).",
+            p.wavenumber, p.phase_shift
+        )?;
+    }
     writeln!(t, "[dynein]")?;
     writeln!(
         t,
