@@ -12,13 +12,36 @@
 //! about ten times cheaper than the general sparse LU on the same matrix because the fill of
 //! the station blocks is dense anyway. Pivoting is within the blocks only, which is stable for
 //! the (nearly symmetric, positive definite) stiffness-dominated tangents of eq. 17.
+//!
+//! [`BlockLayout::factorise_symmetric`] factorises the symmetric part `(J + Jᵀ)/2` instead, by
+//! the block `LDLᵀ` recursion without pivoting (only lower triangles are formed)
+//!
+//! $$ S_b = L_b D_b L_b^T,\quad Y_b = L_b^{-1} B_b^T,\quad W_b = D_b^{-1} Y_b,\quad
+//!    S_{b+1} = D_{b+1} - Y_b^T W_b $$
+//!
+//! (`B_b` the symmetric part's block `(b+1, b)`): about `2.3 m³` per station against `4.7 m³`
+//! for the LU. Without pivoting it is not stable for every indefinite matrix, so it gives up
+//! (and the caller uses the LU) when a pivot is zero or an entry of `L_b` exceeds
+//! [`LDLT_GROWTH_LIMIT`].
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::cholesky::ldlt::factor::{
+    cholesky_in_place as ldlt_in_place, cholesky_in_place_scratch as ldlt_scratch,
+};
 use faer::linalg::lu::partial_pivoting::factor::{lu_in_place, lu_in_place_scratch};
 use faer::linalg::lu::partial_pivoting::solve::{solve_in_place_scratch, solve_in_place_with_conj};
 use faer::linalg::matmul::matmul;
+use faer::linalg::matmul::triangular::{self, BlockStructure};
+use faer::linalg::triangular_solve::{
+    solve_unit_lower_triangular_in_place, solve_unit_upper_triangular_in_place,
+};
 use faer::perm::PermRef;
 use faer::{Accum, Conj, MatMut, MatRef, Par};
+
+/// Largest entry of a unit lower factor `L_b` that [`BlockLayout::factorise_symmetric`]
+/// accepts (element growth: beyond it the unpivoted factorisation may have lost the digits the
+/// Newton correction needs).
+pub(crate) const LDLT_GROWTH_LIMIT: f64 = 1e6;
 
 /// Layout of a block-tridiagonal matrix: contiguous DOF ranges per block and, for every entry
 /// of the assembly pattern (in assembly order), its slot in the flat block storage.
@@ -172,12 +195,107 @@ impl BlockLayout {
             }
             perms.push((forward, inverse));
         }
-        BlockFactor { perms }
+        BlockFactor::Lu { perms }
+    }
+
+    /// Factorise the symmetric part `(J + Jᵀ)/2` of the matrix assembled into `storage` in
+    /// place by block `LDLᵀ` (module docs): the lower triangle of each `D_b` becomes `L_b`
+    /// below the diagonal and `D_b` on it, each `U_b` becomes `W_b`. `None` (and `storage`
+    /// spoilt) when a pivot is zero or an entry of `L_b` exceeds [`LDLT_GROWTH_LIMIT`].
+    pub(crate) fn factorise_symmetric(&self, storage: &mut [f64]) -> Option<BlockFactor> {
+        let nb = self.blocks();
+        let split = self.l_start.first().copied().unwrap_or(self.storage_len);
+        let (diagonal, off) = storage.split_at_mut(split);
+        // the symmetric part: lower triangles of the D_b, and B_b^T = (U_b + L_b^T)/2 into U_b
+        for b in 0..nb {
+            let (m, d0) = (self.size(b), self.d_start[b]);
+            let d = &mut diagonal[d0..d0 + m * m];
+            for j in 0..m {
+                for i in j + 1..m {
+                    d[i + m * j] = 0.5 * (d[i + m * j] + d[j + m * i]);
+                }
+            }
+            if b + 1 < nb {
+                let mn = self.size(b + 1);
+                let (l0, u0) = (self.l_start[b] - split, self.u_start[b] - split);
+                let (l, u) = off.split_at_mut(u0);
+                let (l, u) = (&l[l0..l0 + mn * m], &mut u[..m * mn]);
+                for j in 0..mn {
+                    for i in 0..m {
+                        u[i + m * j] = 0.5 * (u[i + m * j] + l[j + mn * i]);
+                    }
+                }
+            }
+        }
+        let largest = (0..nb).map(|b| self.size(b)).max().unwrap_or(0);
+        let mut buffer = MemBuffer::new(ldlt_scratch::<f64>(largest, Par::Seq, Default::default()));
+        // Y_b of the last block, for the next Schur complement
+        let mut y = vec![0.0; largest * largest];
+        for b in 0..nb {
+            let (m, d0) = (self.size(b), self.d_start[b]);
+            let mut s = MatMut::from_column_major_slice_mut(&mut diagonal[d0..d0 + m * m], m, m);
+            if b > 0 {
+                let mp = self.size(b - 1);
+                let w0 = self.u_start[b - 1] - split;
+                let w = MatRef::from_column_major_slice(&off[w0..w0 + mp * m], mp, m);
+                let y = MatRef::from_column_major_slice(&y[..mp * m], mp, m);
+                triangular::matmul(
+                    s.as_mut(),
+                    BlockStructure::TriangularLower,
+                    Accum::Add,
+                    y.transpose(),
+                    BlockStructure::Rectangular,
+                    w,
+                    BlockStructure::Rectangular,
+                    -1.0,
+                    Par::Seq,
+                );
+            }
+            ldlt_in_place(
+                s.as_mut(),
+                Default::default(),
+                Par::Seq,
+                MemStack::new(&mut buffer),
+                Default::default(),
+            )
+            .ok()?;
+            let grown = (0..m).any(|j| {
+                !s[(j, j)].is_finite()
+                    || s[(j, j)] == 0.0
+                    || (j + 1..m)
+                        .any(|i| !s[(i, j)].is_finite() || s[(i, j)].abs() > LDLT_GROWTH_LIMIT)
+            });
+            if grown {
+                return None;
+            }
+            if b + 1 < nb {
+                let mn = self.size(b + 1);
+                let u0 = self.u_start[b] - split;
+                let w = &mut off[u0..u0 + m * mn];
+                let y = &mut y[..m * mn];
+                y.copy_from_slice(w);
+                solve_unit_lower_triangular_in_place(
+                    s.as_ref(),
+                    MatMut::from_column_major_slice_mut(y, m, mn),
+                    Par::Seq,
+                );
+                for j in 0..mn {
+                    for i in 0..m {
+                        w[i + m * j] = y[i + m * j] / s[(i, i)];
+                    }
+                }
+            }
+        }
+        Some(BlockFactor::Ldlt)
     }
 
     /// Solve `J δ = rhs` in place with the factorisation `factor` that
     /// [`BlockLayout::factorise`] left in `storage`.
     pub(crate) fn solve(&self, factor: &BlockFactor, storage: &[f64], rhs: &mut [f64]) {
+        let perms = match factor {
+            BlockFactor::Lu { perms } => perms,
+            BlockFactor::Ldlt => return self.solve_symmetric(storage, rhs),
+        };
         let nb = self.blocks();
         let mut buffer = self.scratch(Some(1));
         let block = |start: usize, rows: usize, cols: usize| -> MatRef<'_, f64> {
@@ -199,7 +317,7 @@ impl BlockLayout {
             }
             let y = MatMut::from_column_major_slice_mut(&mut rhs[lo..hi], hi - lo, 1);
             let lu = block(self.d_start[b], hi - lo, hi - lo);
-            let (forward, inverse) = &factor.perms[b];
+            let (forward, inverse) = &perms[b];
             solve_in_place_with_conj(
                 lu,
                 lu,
@@ -219,6 +337,53 @@ impl BlockLayout {
             let y = MatMut::from_column_major_slice_mut(&mut cur[lo..], hi - lo, 1);
             let x = block(self.u_start[b], hi - lo, self.size(b + 1));
             matmul(y, Accum::Add, x, x_next, -1.0, Par::Seq);
+        }
+    }
+
+    /// Solve with the block `LDLᵀ` of [`BlockLayout::factorise_symmetric`]:
+    /// `u_b = L_b^{-1} (r_b - W_{b-1}^T u_{b-1})` forward, then
+    /// `x_b = L_b^{-T} (D_b^{-1} u_b - W_b x_{b+1})` backward.
+    fn solve_symmetric(&self, storage: &[f64], rhs: &mut [f64]) {
+        let nb = self.blocks();
+        let block = |start: usize, rows: usize, cols: usize| -> MatRef<'_, f64> {
+            MatRef::from_column_major_slice(&storage[start..start + rows * cols], rows, cols)
+        };
+        for b in 0..nb {
+            let (lo, hi) = (self.offsets[b], self.offsets[b + 1]);
+            let m = hi - lo;
+            let (prev, cur) = rhs.split_at_mut(lo);
+            let mut u = MatMut::from_column_major_slice_mut(&mut cur[..m], m, 1);
+            if b > 0 {
+                let mp = self.size(b - 1);
+                let u_prev = MatRef::from_column_major_slice(&prev[self.offsets[b - 1]..], mp, 1);
+                let w = block(self.u_start[b - 1], mp, m);
+                matmul(
+                    u.as_mut(),
+                    Accum::Add,
+                    w.transpose(),
+                    u_prev,
+                    -1.0,
+                    Par::Seq,
+                );
+            }
+            solve_unit_lower_triangular_in_place(block(self.d_start[b], m, m), u, Par::Seq);
+        }
+        for b in (0..nb).rev() {
+            let (lo, hi) = (self.offsets[b], self.offsets[b + 1]);
+            let m = hi - lo;
+            let ld = block(self.d_start[b], m, m);
+            let (cur, next) = rhs.split_at_mut(hi);
+            for (i, v) in cur[lo..].iter_mut().enumerate() {
+                *v /= ld[(i, i)];
+            }
+            let mut x = MatMut::from_column_major_slice_mut(&mut cur[lo..], m, 1);
+            if b + 1 < nb {
+                let mn = self.size(b + 1);
+                let x_next = MatRef::from_column_major_slice(&next[..mn], mn, 1);
+                let w = block(self.u_start[b], m, mn);
+                matmul(x.as_mut(), Accum::Add, w, x_next, -1.0, Par::Seq);
+            }
+            solve_unit_upper_triangular_in_place(ld.transpose(), x, Par::Seq);
         }
     }
 }
@@ -246,11 +411,17 @@ impl BlockScatter<'_> {
     }
 }
 
-/// The row permutations (forward, inverse) of the LU of each Schur complement; the factors
-/// themselves are in the storage that [`BlockLayout::factorise`] worked on.
+/// Which factorisation the storage holds (the factors themselves are in the storage that
+/// [`BlockLayout::factorise`] or [`BlockLayout::factorise_symmetric`] worked on).
 #[derive(Debug, Clone)]
-pub(crate) struct BlockFactor {
-    perms: Vec<(Vec<usize>, Vec<usize>)>,
+pub(crate) enum BlockFactor {
+    /// Block LU of `J`, with the row permutations (forward, inverse) of the LU of each Schur
+    /// complement.
+    Lu {
+        perms: Vec<(Vec<usize>, Vec<usize>)>,
+    },
+    /// Block `LDLᵀ` of `(J + Jᵀ)/2`.
+    Ldlt,
 }
 
 #[cfg(test)]
@@ -296,5 +467,71 @@ mod tests {
         assert!(err < 1e-13, "block solve differs from dense LU by {err:e}");
         // an entry coupling blocks 0 and 2 is not block tridiagonal
         assert!(BlockLayout::new(offsets, &[(0, 8)]).is_none());
+    }
+
+    /// The block LDLᵀ solve agrees with a dense LU solve of the symmetric part of the same
+    /// unsymmetric block-tridiagonal matrix, indefinite included; a zero pivot (a block whose
+    /// symmetric part needs pivoting) makes it give up.
+    #[test]
+    fn block_ldlt_solves_the_symmetric_part() {
+        let offsets = vec![0, 3, 7, 9, 12];
+        let n = 12;
+        let block = |g: usize| offsets.iter().rposition(|o| *o <= g).unwrap();
+        let mut entries = Vec::new();
+        let mut values = Vec::new();
+        let mut rnd = crate::testing::uniform(777);
+        for r in 0..n {
+            for c in 0..n {
+                if block(r).abs_diff(block(c)) <= 1 {
+                    entries.push((r, c));
+                    values.push(rnd());
+                }
+            }
+        }
+        let layout = BlockLayout::new(offsets.clone(), &entries).unwrap();
+        let b: Vec<f64> = (0..n).map(|i| (1.3 * i as f64).cos()).collect();
+        // dominant diagonals, negative in blocks 1 and 3: indefinite
+        for sign in [1.0, -1.0] {
+            let mut vals = values.clone();
+            let mut dense = Mat::<f64>::zeros(n, n);
+            for (k, &(r, c)) in entries.iter().enumerate() {
+                if r == c {
+                    vals[k] += if sign < 0.0 && block(r) % 2 == 1 {
+                        -6.0
+                    } else {
+                        6.0
+                    };
+                }
+                dense[(r, c)] += 0.5 * vals[k];
+                dense[(c, r)] += 0.5 * vals[k];
+            }
+            let mut storage = Vec::new();
+            layout.scatter(&mut storage).extend(&vals);
+            let factor = layout.factorise_symmetric(&mut storage).unwrap();
+            let mut x = b.clone();
+            layout.solve(&factor, &storage, &mut x);
+            let mut y = Mat::<f64>::from_fn(n, 1, |i, _| b[i]);
+            PartialPivLu::new(dense.as_ref()).solve_in_place_with_conj(Conj::No, y.as_mut());
+            let err = (0..n).map(|i| (x[i] - y[(i, 0)]).abs()).fold(0.0, f64::max);
+            assert!(
+                err < 1e-13,
+                "block LDLᵀ differs from dense LU by {err:e} ({sign})"
+            );
+        }
+        // a block [[0, 1], [1, 0]] in the symmetric part: no pivot-free LDLᵀ
+        let mut vals = values.clone();
+        for (k, &(r, c)) in entries.iter().enumerate() {
+            vals[k] = match (r, c) {
+                (7, 7) | (8, 8) => 0.0,
+                (7, 8) | (8, 7) => 1.0,
+                // uncoupled from block 1, so that the Schur complement is that block
+                _ if block(r) == 1 && block(c) == 2 || block(r) == 2 && block(c) == 1 => 0.0,
+                _ if r == c => vals[k] + 6.0,
+                _ => vals[k],
+            };
+        }
+        let mut storage = Vec::new();
+        layout.scatter(&mut storage).extend(&vals);
+        assert!(layout.factorise_symmetric(&mut storage).is_none());
     }
 }

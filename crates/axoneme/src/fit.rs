@@ -266,7 +266,7 @@ impl BeatParameters {
     }
 
     /// The parameters of unknowns `u` laid out like those of `self`.
-    fn from_unknowns(&self, u: &[f64], length: f64) -> Self {
+    fn with_unknowns(&self, u: &[f64], length: f64) -> Self {
         let extra = if self.is_per_pair() { 2 * PAIRS } else { 1 };
         let k = u.len() - extra - 1;
         let knots = u[..k].iter().map(|v| v * FORCE_SCALE).collect();
@@ -470,7 +470,7 @@ pub fn fit(
     let omega = setup.angular_frequency;
     let nodes = setup.config.elements_per_microtubule + 1;
     let simulate = |u: &[f64]| -> Result<(SimulatedCycle, Vec<f64>)> {
-        let p = initial.from_unknowns(u, length);
+        let p = initial.with_unknowns(u, length);
         let cycle = simulate_cycle(setup, &p.forcing(nodes, length, omega)?, fluid)?;
         let r = residuals(&cycle, target, length, omega, p.phase_shift);
         Ok((cycle, r))
@@ -489,7 +489,7 @@ pub fn fit(
         rms: history[0],
         damping: lambda,
         simulations,
-        parameters: initial.from_unknowns(&u, length),
+        parameters: initial.with_unknowns(&u, length),
     });
     let mut iterations = 0;
     let mut stop = FitStop::MaxIterations;
@@ -561,7 +561,7 @@ pub fn fit(
                         rms,
                         damping: lambda,
                         simulations,
-                        parameters: initial.from_unknowns(&u, length),
+                        parameters: initial.with_unknowns(&u, length),
                     });
                     if old - rms < relative_tolerance * old {
                         stop = FitStop::Tolerance;
@@ -582,7 +582,7 @@ pub fn fit(
         }
     }
     Ok(FitReport {
-        parameters: initial.from_unknowns(&u, length),
+        parameters: initial.with_unknowns(&u, length),
         rms: rms_distance(&r),
         cycle,
         iterations,
@@ -611,7 +611,7 @@ mod tests {
         for p in [reduced, pair] {
             let u = p.to_unknowns(l);
             assert_eq!(u.len(), if p.is_per_pair() { 3 + 18 + 1 } else { 3 + 2 });
-            let q = p.from_unknowns(&u, l);
+            let q = p.with_unknowns(&u, l);
             let close = |a: &[f64], b: &[f64]| {
                 a.len() == b.len()
                     && a.iter()

@@ -39,6 +39,21 @@ pub struct NewtonParameters {
     /// split. Must lie in [0, 1).
     #[serde(default = "default_jacobian_contraction")]
     pub jacobian_contraction: f64,
+    /// Newton solves with the symmetric part `(J + Jᵀ)/2` of the tangent (default `true`),
+    /// factorised by block `LDLᵀ` at about 0.7 of the cost of the block LU of `J`
+    /// (structures with stations, such as the axoneme; others always use `J`). `J` is
+    /// unsymmetric away from equilibrium through the spin terms of the rotations and the
+    /// follower dynein forces; the part dropped does not change the iteration counts on the
+    /// fitted beat (`docs/axoneme.md`, "Speed of one beat"). The symmetric part is often
+    /// indefinite, and the `LDLᵀ` has no pivoting: where a pivot is zero or the factor grows
+    /// beyond 1e6, that factorisation is the LU of `J` instead. The converged state does not
+    /// depend on this choice, only the path to it.
+    #[serde(default = "default_symmetric_tangent")]
+    pub symmetric_tangent: bool,
+}
+
+fn default_symmetric_tangent() -> bool {
+    true
 }
 
 fn default_jacobian_contraction() -> f64 {
@@ -54,6 +69,7 @@ impl Default for NewtonParameters {
             force_tolerance: 1e-23,
             moment_tolerance: 1e-29,
             jacobian_contraction: default_jacobian_contraction(),
+            symmetric_tangent: default_symmetric_tangent(),
         }
     }
 }
@@ -203,8 +219,9 @@ impl Structure {
     }
 
     /// One Newton iteration of the static problem at full load and dynein forces frozen at
-    /// `time` (s): assemble `K_m + K_G`, factorise, solve and update. The report's residuals
-    /// are those before the update. (The building block of every solver; benchmarked.)
+    /// `time` (s): assemble `K_m + K_G`, factorise (its symmetric part, as by default in
+    /// [`NewtonParameters`]), solve and update. The report's residuals are those before the
+    /// update. (The building block of every solver; benchmarked.)
     pub fn newton_iteration(&mut self, time: f64) -> Result<SolveReport> {
         self.ensure_dofs();
         let t = time / units::TIME;
@@ -221,7 +238,7 @@ impl Structure {
         if !all_finite(&rhs) {
             return Err(AxonemeError::NonFinite { time });
         }
-        self.solve(&asm.values, &mut rhs, time)?;
+        self.solve(&asm.values, &mut rhs, time, true)?;
         self.apply_increment(&rhs);
         Ok(SolveReport {
             iterations: 1,
@@ -268,7 +285,7 @@ impl Structure {
                 return Ok(report);
             }
             let values = std::mem::take(&mut asm.values);
-            self.solve(&values, &mut rhs, time)?;
+            self.solve(&values, &mut rhs, time, newton.symmetric_tangent)?;
             asm.values = values;
             self.apply_increment(&rhs);
             report.iterations += 1;
@@ -502,7 +519,11 @@ impl Bdf2 {
                 break;
             }
             if refresh {
-                if structure.factorise(&asm.values, coeffs, time).is_err() {
+                let symmetric = self.newton.symmetric_tangent;
+                if structure
+                    .factorise(&asm.values, coeffs, time, symmetric)
+                    .is_err()
+                {
                     break;
                 }
                 report.factorisations += 1;

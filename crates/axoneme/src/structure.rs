@@ -103,6 +103,9 @@ struct SparseSystem {
     blocks: Option<BlockLayout>,
     /// Scratch storage of the dense blocks.
     block_storage: Vec<f64>,
+    /// `(t, c_mass, c_res)` of the tangent `assemble` put into the blocks (to assemble it
+    /// again when a symmetric factorisation gives up and has spoilt them).
+    assembled: Option<(f64, f64, f64)>,
     /// Last numeric factorisation and the (mass, resistance) coefficients it was built with.
     factor: Option<(Factor, f64, f64)>,
 }
@@ -919,6 +922,7 @@ impl Structure {
             lu: None,
             blocks,
             block_storage: Vec::new(),
+            assembled: None,
             factor: None,
         });
         Ok(())
@@ -951,6 +955,7 @@ impl Structure {
                 if matches!(sys.factor, Some((Factor::Blocks(_), _, _))) {
                     sys.factor = None;
                 }
+                sys.assembled = Some((t, c_mass, c_res));
                 Some(std::mem::take(&mut sys.block_storage))
             }
             _ => None,
@@ -1028,17 +1033,27 @@ impl Structure {
 
     /// Factorise `J` (given by `values` in pattern order, assembled with coefficients
     /// `(c_mass, c_res)`), keep the factorisation and solve `J δ = rhs` in place.
-    pub(crate) fn solve(&mut self, values: &[f64], rhs: &mut [f64], time: f64) -> Result<()> {
-        self.factorise(values, (0.0, 0.0), time)?;
+    pub(crate) fn solve(
+        &mut self,
+        values: &[f64],
+        rhs: &mut [f64],
+        time: f64,
+        symmetric: bool,
+    ) -> Result<()> {
+        self.factorise(values, (0.0, 0.0), time, symmetric)?;
         self.solve_with_factor(rhs, time)
     }
 
-    /// Factorise and keep `J` assembled with coefficients `coeffs = (c_mass, c_res)`.
+    /// Factorise and keep `J` assembled with coefficients `coeffs = (c_mass, c_res)`. With
+    /// `symmetric` and a block layout its symmetric part `(J + Jᵀ)/2` is factorised instead,
+    /// by block `LDLᵀ` (see [`crate::NewtonParameters::symmetric_tangent`]); where that gives
+    /// up, `J` is assembled again and factorised by block LU.
     pub(crate) fn factorise(
         &mut self,
         values: &[f64],
         coeffs: (f64, f64),
         time: f64,
+        symmetric: bool,
     ) -> Result<()> {
         let sys = self.sparse.as_mut().ok_or(AxonemeError::SingularTangent {
             time,
@@ -1051,6 +1066,29 @@ impl Structure {
             if !values.is_empty() {
                 layout.scatter(&mut sys.block_storage).extend(values);
             }
+            if symmetric {
+                if let Some(f) = layout.factorise_symmetric(&mut sys.block_storage) {
+                    sys.factor = Some((Factor::Blocks(f), coeffs.0, coeffs.1));
+                    return Ok(());
+                }
+                // the blocks are spoilt: J into them again
+                match (values.is_empty(), sys.assembled) {
+                    (false, _) => layout.scatter(&mut sys.block_storage).extend(values),
+                    (true, Some((t, c_mass, c_res))) => {
+                        self.assemble(t, true, c_mass, c_res, &mut Assembly::default())?;
+                    }
+                    (true, None) => {
+                        return Err(singular("tangent not assembled".into()));
+                    }
+                }
+            }
+            let sys = self.sparse.as_mut().ok_or(AxonemeError::SingularTangent {
+                time,
+                reason: "tangent not assembled".into(),
+            })?;
+            let Some(layout) = &sys.blocks else {
+                return Err(singular("no block layout".into()));
+            };
             let f = layout.factorise(&mut sys.block_storage);
 
             sys.factor = Some((Factor::Blocks(f), coeffs.0, coeffs.1));
