@@ -121,6 +121,10 @@ impl BlockLayout {
         self.offsets.len() - 1
     }
 
+    fn largest(&self) -> usize {
+        (0..self.blocks()).map(|b| self.size(b)).max().unwrap_or(0)
+    }
+
     fn size(&self, b: usize) -> usize {
         self.offsets[b + 1] - self.offsets[b]
     }
@@ -139,7 +143,7 @@ impl BlockLayout {
     /// Scratch for the in-place LU of the largest block and solves with `rhs` columns
     /// (`None`: as many as the largest block, for the `X_b`).
     fn scratch(&self, rhs: Option<usize>) -> MemBuffer {
-        let m = (0..self.blocks()).map(|b| self.size(b)).max().unwrap_or(0);
+        let m = self.largest();
         MemBuffer::new(StackReq::any_of(&[
             lu_in_place_scratch::<usize, f64>(m, m, Par::Seq, Default::default()),
             solve_in_place_scratch::<usize, f64>(m, rhs.unwrap_or(m).max(1), Par::Seq),
@@ -227,7 +231,7 @@ impl BlockLayout {
                 }
             }
         }
-        let largest = (0..nb).map(|b| self.size(b)).max().unwrap_or(0);
+        let largest = self.largest();
         let mut buffer = MemBuffer::new(ldlt_scratch::<f64>(largest, Par::Seq, Default::default()));
         // Y_b of the last block, for the next Schur complement
         let mut y = vec![0.0; largest * largest];
@@ -430,43 +434,64 @@ mod tests {
     use faer::Mat;
     use faer::linalg::solvers::{PartialPivLu, SolveCore};
 
-    /// The block Thomas solve agrees with a dense LU solve of the same (diagonally dominant,
-    /// unsymmetric) block-tridiagonal matrix given as duplicated pattern entries.
-    #[test]
-    fn block_thomas_matches_dense_lu() {
-        let offsets = vec![0, 3, 7, 9, 12];
-        let n = 12;
-        let block = |g: usize| offsets.iter().rposition(|o| *o <= g).unwrap();
+    /// Blocks of the test matrices.
+    const OFFSETS: [usize; 5] = [0, 3, 7, 9, 12];
+    const N: usize = 12;
+
+    fn block_of(g: usize) -> usize {
+        OFFSETS.iter().rposition(|o| *o <= g).unwrap()
+    }
+
+    /// Every entry of the block-tridiagonal pattern, `copies` times in a row, with uniform
+    /// values from `seed`.
+    fn random_pattern(seed: u64, copies: usize) -> (Vec<(usize, usize)>, Vec<f64>) {
+        let mut rnd = crate::testing::uniform(seed);
         let mut entries = Vec::new();
         let mut values = Vec::new();
-        let mut dense = Mat::<f64>::zeros(n, n);
-        let mut rnd = crate::testing::uniform(12345);
-        for r in 0..n {
-            for c in 0..n {
-                if block(r).abs_diff(block(c)) <= 1 {
-                    // two duplicates per entry, summed by the assembly
-                    for _ in 0..2 {
-                        let v = rnd() + if r == c { 4.0 } else { 0.0 };
+        for r in 0..N {
+            for c in 0..N {
+                if block_of(r).abs_diff(block_of(c)) <= 1 {
+                    for _ in 0..copies {
                         entries.push((r, c));
-                        values.push(v);
-                        dense[(r, c)] += v;
+                        values.push(rnd());
                     }
                 }
             }
         }
-        let layout = BlockLayout::new(offsets.clone(), &entries).unwrap();
+        (entries, values)
+    }
+
+    /// Largest difference between `x` and the dense LU solution of `dense y = b`.
+    fn dense_error(dense: &Mat<f64>, b: &[f64], x: &[f64]) -> f64 {
+        let mut y = Mat::<f64>::from_fn(N, 1, |i, _| b[i]);
+        PartialPivLu::new(dense.as_ref()).solve_in_place_with_conj(Conj::No, y.as_mut());
+        (0..N).map(|i| (x[i] - y[(i, 0)]).abs()).fold(0.0, f64::max)
+    }
+
+    /// The block Thomas solve agrees with a dense LU solve of the same (diagonally dominant,
+    /// unsymmetric) block-tridiagonal matrix given as duplicated pattern entries.
+    #[test]
+    fn block_thomas_matches_dense_lu() {
+        // two duplicates per entry, summed by the assembly
+        let (entries, mut values) = random_pattern(12345, 2);
+        let mut dense = Mat::<f64>::zeros(N, N);
+        for (&(r, c), v) in entries.iter().zip(values.iter_mut()) {
+            if r == c {
+                *v += 4.0;
+            }
+            dense[(r, c)] += *v;
+        }
+        let layout = BlockLayout::new(OFFSETS.to_vec(), &entries).unwrap();
         let mut storage = Vec::new();
         layout.scatter(&mut storage).extend(&values);
         let factor = layout.factorise(&mut storage);
-        let b: Vec<f64> = (0..n).map(|i| (i as f64).sin()).collect();
+        let b: Vec<f64> = (0..N).map(|i| (i as f64).sin()).collect();
         let mut x = b.clone();
         layout.solve(&factor, &storage, &mut x);
-        let mut y = Mat::<f64>::from_fn(n, 1, |i, _| b[i]);
-        PartialPivLu::new(dense.as_ref()).solve_in_place_with_conj(Conj::No, y.as_mut());
-        let err = (0..n).map(|i| (x[i] - y[(i, 0)]).abs()).fold(0.0, f64::max);
+        let err = dense_error(&dense, &b, &x);
         assert!(err < 1e-13, "block solve differs from dense LU by {err:e}");
         // an entry coupling blocks 0 and 2 is not block tridiagonal
-        assert!(BlockLayout::new(offsets, &[(0, 8)]).is_none());
+        assert!(BlockLayout::new(OFFSETS.to_vec(), &[(0, 8)]).is_none());
     }
 
     /// The block LDLᵀ solve agrees with a dense LU solve of the symmetric part of the same
@@ -474,29 +499,16 @@ mod tests {
     /// symmetric part needs pivoting) makes it give up.
     #[test]
     fn block_ldlt_solves_the_symmetric_part() {
-        let offsets = vec![0, 3, 7, 9, 12];
-        let n = 12;
-        let block = |g: usize| offsets.iter().rposition(|o| *o <= g).unwrap();
-        let mut entries = Vec::new();
-        let mut values = Vec::new();
-        let mut rnd = crate::testing::uniform(777);
-        for r in 0..n {
-            for c in 0..n {
-                if block(r).abs_diff(block(c)) <= 1 {
-                    entries.push((r, c));
-                    values.push(rnd());
-                }
-            }
-        }
-        let layout = BlockLayout::new(offsets.clone(), &entries).unwrap();
-        let b: Vec<f64> = (0..n).map(|i| (1.3 * i as f64).cos()).collect();
+        let (entries, values) = random_pattern(777, 1);
+        let layout = BlockLayout::new(OFFSETS.to_vec(), &entries).unwrap();
+        let b: Vec<f64> = (0..N).map(|i| (1.3 * i as f64).cos()).collect();
         // dominant diagonals, negative in blocks 1 and 3: indefinite
         for sign in [1.0, -1.0] {
             let mut vals = values.clone();
-            let mut dense = Mat::<f64>::zeros(n, n);
+            let mut dense = Mat::<f64>::zeros(N, N);
             for (k, &(r, c)) in entries.iter().enumerate() {
                 if r == c {
-                    vals[k] += if sign < 0.0 && block(r) % 2 == 1 {
+                    vals[k] += if sign < 0.0 && block_of(r) % 2 == 1 {
                         -6.0
                     } else {
                         6.0
@@ -510,9 +522,7 @@ mod tests {
             let factor = layout.factorise_symmetric(&mut storage).unwrap();
             let mut x = b.clone();
             layout.solve(&factor, &storage, &mut x);
-            let mut y = Mat::<f64>::from_fn(n, 1, |i, _| b[i]);
-            PartialPivLu::new(dense.as_ref()).solve_in_place_with_conj(Conj::No, y.as_mut());
-            let err = (0..n).map(|i| (x[i] - y[(i, 0)]).abs()).fold(0.0, f64::max);
+            let err = dense_error(&dense, &b, &x);
             assert!(
                 err < 1e-13,
                 "block LDLᵀ differs from dense LU by {err:e} ({sign})"
@@ -525,7 +535,11 @@ mod tests {
                 (7, 7) | (8, 8) => 0.0,
                 (7, 8) | (8, 7) => 1.0,
                 // uncoupled from block 1, so that the Schur complement is that block
-                _ if block(r) == 1 && block(c) == 2 || block(r) == 2 && block(c) == 1 => 0.0,
+                _ if block_of(r) == 1 && block_of(c) == 2
+                    || block_of(r) == 2 && block_of(c) == 1 =>
+                {
+                    0.0
+                }
                 _ if r == c => vals[k] + 6.0,
                 _ => vals[k],
             };
