@@ -12,10 +12,13 @@
 //! cilia must be rebuilt) and [`FluidInterface`] (the inputs `r` and `v`, the outputs `F`,
 //! `Frest`, `R` and `flux_y`, the `implicit_interface` switch, whether the outputs are
 //! current). Both are serde values, so they travel in an FMU state bit for bit.
+//!
+//! [`phase`] holds the phase adaptation both structures apply (paper Section 5).
 #![forbid(unsafe_code)]
 
 mod fluid;
 mod packaging;
+pub mod phase;
 mod structure;
 
 pub use fluid::FluidInterface;
