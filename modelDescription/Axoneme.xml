@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Axoneme" guid="{ca1984f5-3be6-5ba8-a294-124c92e7daf9}" description="Row of 1 9+2 axonemes (21 centreline nodes each: 11 microtubule beams, nexin links, spokes, membrane) clamped at the epithelium and driven by dynein forces; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Axoneme" guid="{7cb0cef7-733b-50fb-9d89-3cf7df20c878}" description="Row of 1 9+2 axonemes (21 centreline nodes each: 11 microtubule beams, nexin links, spokes, membrane) clamped at the epithelium and driven by dynein forces; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Axoneme" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -8,6 +8,7 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Informational messages of the model"/>
@@ -789,6 +790,10 @@
     <ScalarVariable name="cilium[1].power" valueReference="383" description="Mechanical power of the active forcing of cilium 1" causality="output" variability="continuous" initial="calculated"><Real unit="W"/></ScalarVariable>
     <!-- index 385 -->
     <ScalarVariable name="phase_adaptation" valueReference="384" description="Adapt each cilium&apos;s phase after every step by the work-minimising update of the paper&apos;s Section 5 (true), or keep the phases fixed (false)" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- index 386 -->
+    <ScalarVariable name="phase_rule" valueReference="385" description="Phase adaptation rule: &quot;gradient&quot; (rate-limited gradient flow on the work of the last beat cycle) or &quot;paper&quot; (the paper&apos;s update, fixed point at phi = 0)" causality="parameter" variability="fixed" initial="exact"><String start="gradient"/></ScalarVariable>
+    <!-- index 387 -->
+    <ScalarVariable name="phase_rate" valueReference="386" description="Bound on |d phi/dt| of the gradient phase rule" causality="parameter" variability="fixed" initial="exact"><Real unit="rad/s" min="0.0" start="8.79645943005142"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="AxonemeRow8" guid="{0efd9f91-77c6-54b3-936e-8fc74316554b}" description="Row of 8 9+2 axonemes (21 centreline nodes each: 11 microtubule beams, nexin links, spokes, membrane) clamped at the epithelium and driven by dynein forces; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="AxonemeRow8" guid="{fd2db254-4eae-5097-9f99-09beca325d0f}" description="Row of 8 9+2 axonemes (21 centreline nodes each: 11 microtubule beams, nexin links, spokes, membrane) clamped at the epithelium and driven by dynein forces; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="AxonemeRow8" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -8,6 +8,7 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Informational messages of the model"/>
@@ -6165,6 +6166,10 @@
     <ScalarVariable name="cilium[8].power" valueReference="3071" description="Mechanical power of the active forcing of cilium 8" causality="output" variability="continuous" initial="calculated"><Real unit="W"/></ScalarVariable>
     <!-- index 3073 -->
     <ScalarVariable name="phase_adaptation" valueReference="3072" description="Adapt each cilium&apos;s phase after every step by the work-minimising update of the paper&apos;s Section 5 (true), or keep the phases fixed (false)" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- index 3074 -->
+    <ScalarVariable name="phase_rule" valueReference="3073" description="Phase adaptation rule: &quot;gradient&quot; (rate-limited gradient flow on the work of the last beat cycle) or &quot;paper&quot; (the paper&apos;s update, fixed point at phi = 0)" causality="parameter" variability="fixed" initial="exact"><String start="gradient"/></ScalarVariable>
+    <!-- index 3075 -->
+    <ScalarVariable name="phase_rate" valueReference="3074" description="Bound on |d phi/dt| of the gradient phase rule" causality="parameter" variability="fixed" initial="exact"><Real unit="rad/s" min="0.0" start="8.79645943005142"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

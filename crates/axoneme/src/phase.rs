@@ -20,8 +20,32 @@
 //! to half the motors' work, and only at first order in Δt, through the reversible part of the
 //! motor power (`tests/energy.rs` measures both). The motors' work and power are
 //! [`crate::Axoneme::dynein_step_work`]; W is [`crate::Axoneme::phase_adaptation_work`].
+//!
+//! W as a function of φ is `α cos φ - β sin φ`; [`crate::Axoneme::phase_work_harmonics`] gives
+//! `(α, β)` of a step, which is all a phase rule needs. The rules themselves (the default
+//! rate-limited gradient flow on the work of the last cycle, and the paper's update) live in
+//! `metachron_interface::phase`, shared with the reduced filament; the FMU applies them
+//! (`fmu/axoneme`, parameters `phase_adaptation`, `phase_rule`, `phase_rate`).
+//! [`paper_phase_update`] is the paper's update as [`crate::Axoneme::adapt_phase`] applies it.
 
+use crate::axoneme::Axoneme;
 use crate::error::{AxonemeError, Result};
+
+impl Axoneme {
+    /// `(α, β)` of the paper's W over the step from `time` (s) by `step`, between the
+    /// slidings `previous` and the current ones: `W(φ) = α cos φ - β sin φ` (J) for every
+    /// cilium phase φ ([`Axoneme::phase_adaptation_work`] at φ = 0 gives `α = W(0)`,
+    /// `β = -W'(0)`).
+    pub fn phase_work_harmonics(
+        &self,
+        previous: &[f64],
+        time: f64,
+        step: f64,
+    ) -> Result<(f64, f64)> {
+        let (w0, dw0) = self.phase_adaptation_work(previous, time, step, 0.0)?;
+        Ok((w0, -dw0))
+    }
+}
 
 /// `∫₀¹ ξ cos(a - bξ) dξ` and `∫₀¹ ξ sin(a - bξ) dξ`.
 pub(crate) fn weighted_cos_sin(a: f64, b: f64) -> (f64, f64) {

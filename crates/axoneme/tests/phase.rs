@@ -1,6 +1,6 @@
 //! Section 5 phase adaptation: the paper's dynein work W(φ) between two states, its
 //! derivative, and the paper's update applied to the cilium phase; and the motors' mechanical
-//! work over the same step (no ξ weight).
+//! work over the same step (no ξ weight); the step's harmonics (α, β) of W.
 
 use metachron_axoneme::{
     Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters,
@@ -89,6 +89,21 @@ fn dynein_work_matches_quadrature_and_update_moves_phase() {
     assert!(w != 0.0);
     assert!((w - brute).abs() < 1e-6 * w.abs());
     assert!((dw - fd).abs() < 1e-6 * dw.abs().max(w.abs()));
+    // the step's two harmonics give W and W' at every phase (what the phase rules of
+    // metachron_interface::phase take), whatever the cilium's own phase
+    let (alpha, beta) = ax.phase_work_harmonics(&before, t, dt).unwrap();
+    for p in [0.0, phi, -1.3, 2.9, 40.0] {
+        let (wp, dwp) = ax.phase_adaptation_work(&before, t, dt, p).unwrap();
+        let (sp, cp) = f64::sin_cos(p);
+        assert!(
+            (alpha * cp - beta * sp - wp).abs() <= 1e-12 * w.abs(),
+            "W at {p}"
+        );
+        assert!(
+            (-alpha * sp - beta * cp - dwp).abs() <= 1e-12 * w.abs(),
+            "W' at {p}"
+        );
+    }
     ax.set_phase(phi).unwrap();
     let mechanical = ax.dynein_step_work(&before, t, dt).unwrap();
     println!(

@@ -14,13 +14,17 @@
 //!
 //! Each cilium starts at rest in the static equilibrium of its dynein forces at the start time
 //! (no impulsive onset of the motors). The boolean parameter `phase_adaptation` (default false)
-//! turns on the work-minimising phase update of Section 5 after every step.
+//! turns on the work-minimising phase adaptation of Section 5 after every step, by the rule
+//! `phase_rule` (`"gradient"`, the default: a gradient flow on the work of the last beat cycle
+//! at most `phase_rate` rad/s fast, default 0.1 ω; `"paper"`: the paper's update), see
+//! `metachron_interface::phase` and `docs/phase.md`.
 
 use metachron_axoneme::{
     Axoneme, AxonemeConfig, AxonemeError, AxonemeState, Bdf2, Bdf2History, CentrelineLoad,
     DyneinForcing, NewtonParameters,
 };
 use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
+use metachron_interface::phase::{PhaseAdaptation, PhaseRule, WorkHarmonics};
 use metachron_interface::{CiliaLayout, Identity, Mat3, Row, Slot, StructureInterface, fields};
 use nalgebra::{Matrix3, Vector3};
 use rayon::prelude::*;
@@ -94,6 +98,34 @@ impl Config {
     fn beat_frequency(&self) -> f64 {
         self.dynein.angular_frequency / (2.0 * std::f64::consts::PI)
     }
+
+    /// Start value of `phase_rate` (rad/s): a tenth of the beat's angular frequency.
+    fn default_phase_rate(&self) -> f64 {
+        0.1 * self.dynein.angular_frequency
+    }
+}
+
+/// The phase adaptation settings (FMU parameters `phase_adaptation`, `phase_rule`,
+/// `phase_rate`, after the per-cilium variables in that order).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Adaptation {
+    on: bool,
+    rule: PhaseRule,
+    /// Bound on |dφ/dt| of the gradient rule (rad/s).
+    rate: f64,
+}
+
+impl Adaptation {
+    /// Each cilium's adaptation with no past, its window one beat period.
+    fn start(&self, c: &Config) -> Result<PhaseAdaptation, ModelError> {
+        PhaseAdaptation::new(self.rule, self.rate, 1.0 / c.beat_frequency()).map_err(|e| {
+            ModelError::InvalidValue {
+                variable: "phase_rate".into(),
+                value: self.rate.to_string(),
+                expected: e,
+            }
+        })
+    }
 }
 
 /// The per-cilium variables, in value-reference order.
@@ -111,6 +143,9 @@ const POSITION: usize = 4;
 const VELOCITY: usize = 5;
 const PHASE: usize = 6;
 const POWER: usize = 7;
+/// Position of `phase_rate` after the per-cilium variables (`phase_adaptation`, `phase_rule`,
+/// `phase_rate`).
+const PHASE_RATE: usize = 2;
 
 /// One cilium: its axoneme, integrator and the outputs of the last communication point.
 #[derive(Debug)]
@@ -123,6 +158,8 @@ struct Cilium {
     /// Mean dynein power over the last step (W): `Axoneme::dynein_step_work` divided by the
     /// step.
     power: f64,
+    /// The phase adaptation and the work of its recent past (used when adaptation is on).
+    adaptation: Option<PhaseAdaptation>,
 }
 
 impl Cilium {
@@ -139,6 +176,7 @@ impl Cilium {
             r: Vec::new(),
             v: Vec::new(),
             power: 0.0,
+            adaptation: None,
         };
         cilium.refresh_outputs();
         Ok(cilium)
@@ -149,19 +187,16 @@ impl Cilium {
         self.v = self.axoneme.centreline_velocity();
     }
 
-    fn step(
-        &mut self,
-        time: f64,
-        h: f64,
-        loads: &[CentrelineLoad],
-        adapt: bool,
-    ) -> Result<(), AxonemeError> {
+    fn step(&mut self, time: f64, h: f64, loads: &[CentrelineLoad]) -> Result<(), AxonemeError> {
         self.axoneme.set_centreline_loads(loads)?;
         let before = self.axoneme.dynein_slidings();
         self.axoneme.step(&mut self.bdf2, time, h)?;
         self.power = self.axoneme.dynein_step_work(&before, time, h)? / h;
-        if adapt {
-            self.axoneme.adapt_phase(&before, time, h)?;
+        if let Some(adaptation) = &mut self.adaptation {
+            let (alpha, beta) = self.axoneme.phase_work_harmonics(&before, time, h)?;
+            let phi = self.axoneme.phase();
+            let next = adaptation.update(phi, &WorkHarmonics { alpha, beta }, h);
+            self.axoneme.set_phase(next)?;
         }
         self.refresh_outputs();
         Ok(())
@@ -177,10 +212,11 @@ struct Saved {
     start_time: f64,
     time: f64,
     interface: StructureInterface,
-    adapt: bool,
+    adapt: Adaptation,
     states: Vec<AxonemeState>,
     histories: Vec<Option<Bdf2History>>,
     powers: Vec<f64>,
+    adaptations: Vec<Option<PhaseAdaptation>>,
 }
 
 /// The axoneme FMU.
@@ -194,8 +230,8 @@ pub struct AxonemeFmu {
     time: f64,
     /// Bases, phases, `Frest`, `R`, and whether the cilia must be initialised again.
     interface: StructureInterface,
-    /// Section 5 phase adaptation on.
-    adapt: bool,
+    /// Section 5 phase adaptation: on or off, rule and rate.
+    adapt: Adaptation,
     cilia: Vec<Cilium>,
 }
 
@@ -218,6 +254,7 @@ impl From<&AxonemeFmu> for Saved {
             states: m.cilia.iter().map(|c| c.axoneme.state()).collect(),
             histories: m.cilia.iter().map(|c| c.bdf2.history().cloned()).collect(),
             powers: m.cilia.iter().map(|c| c.power).collect(),
+            adaptations: m.cilia.iter().map(|c| c.adaptation.clone()).collect(),
         }
     }
 }
@@ -238,15 +275,17 @@ impl TryFrom<Saved> for AxonemeFmu {
             .zip(s.histories)
             .zip(&s.powers)
             .zip(s.interface.phis())
+            .zip(s.adaptations)
             .collect();
         // the axonemes are rebuilt in parallel
         let cilia = saved
             .into_par_iter()
-            .map(|(((state, history), power), phi)| {
+            .map(|((((state, history), power), phi), adaptation)| {
                 let mut c = Cilium::new(&config, *phi).map_err(|e| e.to_string())?;
                 c.axoneme.set_state(state).map_err(|e| e.to_string())?;
                 c.bdf2.set_history(history);
                 c.power = *power;
+                c.adaptation = adaptation;
                 c.refresh_outputs();
                 Ok(c)
             })
@@ -286,6 +325,11 @@ impl AxonemeFmu {
     fn initialise_cilia(&mut self) -> Result<(), ModelError> {
         let c = &self.config;
         let t0 = self.start_time;
+        let adaptation = if self.adapt.on {
+            Some(self.adapt.start(c)?)
+        } else {
+            None
+        };
         let cilia: Result<Vec<Cilium>, ModelError> = self
             .interface
             .phis()
@@ -298,6 +342,7 @@ impl AxonemeFmu {
                     .solve_static(t0, c.integration.initial_load_steps, &c.integration.newton)
                     .map_err(|e| model_error(i, t0, e))?;
                 cilium.refresh_outputs();
+                cilium.adaptation.clone_from(&adaptation);
                 Ok(cilium)
             })
             .collect();
@@ -347,6 +392,21 @@ impl FmuModel for AxonemeFmu {
              paper's Section 5 (true), or keep the phases fixed (false)",
             false,
         ));
+        variables.push(Variable::string_parameter(
+            "phase_rule",
+            "Phase adaptation rule: \"gradient\" (rate-limited gradient flow on the work of the \
+             last beat cycle) or \"paper\" (the paper's update, fixed point at phi = 0)",
+            PhaseRule::Gradient.name(),
+        ));
+        variables.push(
+            Variable::real_parameter(
+                "phase_rate",
+                "Bound on |d phi/dt| of the gradient phase rule",
+                Some("rad/s"),
+                c.default_phase_rate(),
+            )
+            .min(0.0),
+        );
         variables
     }
 
@@ -368,7 +428,11 @@ impl FmuModel for AxonemeFmu {
             start_time: 0.0,
             time: 0.0,
             interface,
-            adapt: false,
+            adapt: Adaptation {
+                on: false,
+                rule: PhaseRule::Gradient,
+                rate: c.default_phase_rate(),
+            },
             cilia,
         })
     }
@@ -391,7 +455,6 @@ impl FmuModel for AxonemeFmu {
 
     fn do_step(&mut self, time: f64, h: f64, _: &Logger) -> Result<StepResult, ModelError> {
         let backup = Saved::from(&*self);
-        let adapt = self.adapt;
         let result = self
             .cilia
             .par_iter_mut()
@@ -413,7 +476,7 @@ impl FmuModel for AxonemeFmu {
                     })
                     .collect();
                 cilium
-                    .step(time, h, &loads, adapt)
+                    .step(time, h, &loads)
                     .map_err(|e| model_error(i, time + h, e))
             });
         if let Err(e) = result {
@@ -426,7 +489,11 @@ impl FmuModel for AxonemeFmu {
 
     fn get_real(&self, vr: u32) -> f64 {
         let Some(slot) = self.layout.locate(vr) else {
-            return f64::NAN;
+            return if vr as usize == self.layout.len() + PHASE_RATE {
+                self.adapt.rate
+            } else {
+                f64::NAN
+            };
         };
         let Slot {
             cilium: i, index, ..
@@ -445,16 +512,42 @@ impl FmuModel for AxonemeFmu {
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         if let Some(slot) = self.layout.locate(vr) {
             self.interface.set(&self.layout, slot, value);
+        } else if vr as usize == self.layout.len() + PHASE_RATE {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(ModelError::InvalidValue {
+                    variable: "phase_rate".into(),
+                    value: value.to_string(),
+                    expected: "a finite rate >= 0 rad/s".into(),
+                });
+            }
+            self.adapt.rate = value;
+            self.interface.mark_stale();
         }
         Ok(())
     }
 
     fn get_boolean(&self, _: u32) -> bool {
-        self.adapt
+        self.adapt.on
     }
 
     fn set_boolean(&mut self, _: u32, value: bool) -> Result<(), ModelError> {
-        self.adapt = value;
+        self.adapt.on = value;
+        self.interface.mark_stale();
+        Ok(())
+    }
+
+    fn get_string(&self, _: u32) -> String {
+        self.adapt.rule.name().to_owned()
+    }
+
+    fn set_string(&mut self, _: u32, value: &str) -> Result<(), ModelError> {
+        self.adapt.rule =
+            PhaseRule::from_name(value).map_err(|expected| ModelError::InvalidValue {
+                variable: "phase_rule".into(),
+                value: value.to_owned(),
+                expected,
+            })?;
+        self.interface.mark_stale();
         Ok(())
     }
 }
