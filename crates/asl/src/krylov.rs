@@ -46,6 +46,23 @@ impl Gmres {
         }
     }
 
+    /// Changes the system size to `n`; the vectors keep their capacity, so after the largest
+    /// size has been seen once, resizing allocates nothing.
+    pub fn resize(&mut self, n: usize) {
+        self.n = n;
+        self.basis.iter_mut().for_each(|v| v.resize(n, 0.0));
+    }
+
+    /// System size.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// Whether the system has no unknowns.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
     /// Bytes held.
     pub fn memory_bytes(&self) -> usize {
         8 * (self.basis.len() * self.n + self.hessenberg.len() + 4 * self.max_iterations + 1)

@@ -12,7 +12,7 @@
 //! viscoelastic stress.
 //!
 //! Modules in dependency order: [`error`] -> [`grid`] -> [`field`] -> [`operators`] ->
-//! [`poisson`] -> [`krylov`] -> [`stokes`] / [`viscoelastic`] -> [`model`] -> [`time_stepping`] -> [`output`].
+//! [`poisson`] -> [`krylov`] -> [`stokes`] / [`viscoelastic`] -> [`holes`] -> [`model`] -> [`time_stepping`] -> [`output`].
 //!
 //! ```
 //! use metachron_asl::{AslParameters, GridParameters, Simulation, TopBoundary};
@@ -27,6 +27,7 @@
 pub mod error;
 pub mod field;
 pub mod grid;
+pub mod holes;
 pub mod krylov;
 pub mod model;
 pub mod operators;
@@ -41,6 +42,7 @@ pub use field::{Field, SymmetricTensorField, VectorField};
 pub use grid::{
     CartesianGrid, Center, GridParameters, Location, StructuredGrid, XFace, YFace, ZFace,
 };
+pub use holes::{HoleConstraints, HoleTreatment};
 pub use model::{
     AslModel, AslParameters, BottomBoundary, Component, ImposedVelocity, NumericalParameters,
     TopBoundary,

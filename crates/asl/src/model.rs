@@ -3,6 +3,7 @@
 use crate::error::AslError;
 use crate::field::{Field, VectorField};
 use crate::grid::{CartesianGrid, Center, GridParameters};
+use crate::holes::{HoleConstraints, HoleTreatment};
 use crate::viscoelastic::{InterfaceClosure, Limiter, MaxwellParameters, ViscoelasticStress};
 use serde::{Deserialize, Serialize};
 
@@ -69,6 +70,19 @@ pub struct NumericalParameters {
     /// returns [`AslError::NotConverged`].
     #[serde(default = "default_interface_iterations")]
     pub interface_max_iterations: usize,
+    /// How imposed face velocities (the overset holes) enter the step (default: as constraints
+    /// on the velocity at the end of the step; see [`crate::holes`]).
+    #[serde(default)]
+    pub hole_treatment: HoleTreatment,
+    /// Largest number of GMRES iterations per step of the constrained solve when faces are
+    /// constrained (default: `200`); the tolerance is `interface_tolerance`. Above it a step
+    /// returns [`AslError::NotConverged`].
+    #[serde(default = "default_hole_iterations")]
+    pub hole_max_iterations: usize,
+}
+
+fn default_hole_iterations() -> usize {
+    200
 }
 
 fn default_interface_tolerance() -> f64 {
@@ -85,6 +99,8 @@ impl Default for NumericalParameters {
             limiter: Limiter::MonotonizedCentral,
             interface_tolerance: default_interface_tolerance(),
             interface_max_iterations: default_interface_iterations(),
+            hole_treatment: HoleTreatment::default(),
+            hole_max_iterations: default_hole_iterations(),
         }
     }
 }
@@ -257,6 +273,8 @@ pub struct AslModel {
     pub(crate) bottom_gauge: [Vec<f64>; 2],
     pub(crate) lid_gauge: [Vec<f64>; 2],
     pub(crate) imposed: Vec<ImposedVelocity>,
+    /// The constrained faces built from `imposed` ([`HoleTreatment::Constraint`]).
+    pub(crate) holes: HoleConstraints,
     pub(crate) body_force_field: Option<VectorField>,
     pub(crate) viscosity: Vec<f64>,
     pub(crate) time: f64,
@@ -312,6 +330,7 @@ impl AslModel {
             bottom_gauge: [vec![0.0; plane], vec![0.0; plane]],
             lid_gauge: [vec![0.0; plane], vec![0.0; plane]],
             imposed: Vec::new(),
+            holes: HoleConstraints::default(),
             body_force_field: None,
             viscosity,
             time: 0.0,
@@ -396,9 +415,29 @@ impl AslModel {
         self.time = t;
     }
 
-    /// Replaces the list of face velocities imposed at the start of every step.
-    pub fn set_imposed_velocities(&mut self, imposed: Vec<ImposedVelocity>) {
+    /// Replaces the list of imposed face velocities \[m/s\] (the overset holes). With
+    /// [`HoleTreatment::Constraint`] (the default) every following step ends with these values on
+    /// the constrained faces (see [`crate::holes`]); with [`HoleTreatment::InitialValue`] they are
+    /// written into the velocity at the start of every step.
+    ///
+    /// # Errors
+    /// [`AslError::InvalidParameter`] (name `imposed_velocity`) for a face outside the grid, a
+    /// face listed twice or a non-finite value; the previous list is then kept.
+    pub fn set_imposed_velocities(
+        &mut self,
+        imposed: Vec<ImposedVelocity>,
+    ) -> Result<(), AslError> {
+        let holes = HoleConstraints::new(&self.grid, &imposed)?;
+        self.holes = match self.params.numerics.hole_treatment {
+            HoleTreatment::Constraint => holes,
+            HoleTreatment::InitialValue => HoleConstraints::default(),
+        };
         self.imposed = imposed;
+        Ok(())
+    }
+    /// The constrained faces built from the imposed velocities.
+    pub fn hole_constraints(&self) -> &HoleConstraints {
+        &self.holes
     }
     /// The imposed face velocities.
     pub fn imposed_velocities(&self) -> &[ImposedVelocity] {
@@ -410,8 +449,12 @@ impl AslModel {
         self.body_force_field = f;
     }
 
-    /// Writes the imposed velocities into $\vec v^n$ and $\vec a^n = \vec v^n - \nabla\phi^n$.
+    /// Writes the imposed velocities into $\vec v^n$ and $\vec a^n = \vec v^n - \nabla\phi^n$
+    /// ([`HoleTreatment::InitialValue`] only).
     pub(crate) fn apply_imposed(&mut self) -> Result<(), AslError> {
+        if self.params.numerics.hole_treatment != HoleTreatment::InitialValue {
+            return Ok(());
+        }
         let g = &self.grid;
         let (nx, ny, nz) = (g.nx(), g.ny(), g.nz());
         for iv in &self.imposed {

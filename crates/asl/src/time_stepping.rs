@@ -1,7 +1,9 @@
 //! The projection time step of Sections 4.1-4.2 (eq. 13 and eq. 15) and the run loop.
 //!
 //! One step from $t^n$ to $t^{n+1}$:
-//! 1. imposed face velocities are written into $\vec v^n$, $\vec a^n$ (overset coupling);
+//! 1. with [`crate::HoleTreatment::InitialValue`] only, imposed face velocities are written into
+//!    $\vec v^n$, $\vec a^n$ (the paper's overset coupling; by default they are constraints of
+//!    step 5 instead, see [`crate::holes`]);
 //! 2. CFL check on $\vec v^n$;
 //! 3. the viscoelastic stress is advanced with the extrapolated velocity
 //!    $\vec v^{n+1/2} = \tfrac32\vec v^n - \tfrac12\vec v^{n-1}$; the momentum source is
@@ -18,7 +20,9 @@
 //!    $N = (\vec v\cdot\nabla)\vec v$ in the mucus and the tangential wall value
 //!    $\vec a_T^{n+1} = \vec V_T - (2\partial_T\phi^n - \partial_T\phi^{n-1})$ (eq. 15);
 //! 5. $\nabla_h^2\phi^{n+1} = -\nabla_h\cdot\vec a^{n+1}$ by the FFT solver,
-//!    $\vec v^{n+1} = \vec a^{n+1} + \nabla_h\phi^{n+1}$ (eq. 13);
+//!    $\vec v^{n+1} = \vec a^{n+1} + \nabla_h\phi^{n+1}$ (eq. 13); with constrained faces, steps
+//!    4 and 5 together are solved for the increments on those faces that make
+//!    $\vec v^{n+1}$ take the imposed values there (below);
 //! 6. pressure $p^{n+1/2} = -\rho(\phi^{n+1}-\phi^n)/\Delta t + \mu\nabla_h^2\phi^{n+1/2}$;
 //! 7. NaN checks.
 //!
@@ -42,9 +46,18 @@
 //! is below the tolerance (flows without $\partial_y v_x$, $\partial_z v_x$ or tangential
 //! divergence at the interface, such as the flat shear flows) no iteration is done.
 //! Otherwise the step pays the iterations plus one more solve and projection.
+//!
+//! **Hole constraints.** The same GMRES carries the increments $\vec f$ on the constrained faces
+//! as further unknowns: their equations are $E^T\Pi P^{-1}(\vec b + w + E\vec f) = \vec V$, rows
+//! weighted so that their residual is measured against the imposed values. GMRES is restarted
+//! every `interface_max_iterations` iterations when there is a viscosity jump (the band vectors are
+//! large) and runs up to `hole_max_iterations` in all. `crates/overset/examples/hole_retention.rs`
+//! measures 6 to 12 iterations for a cilium-sized column of holes at diffusion numbers
+//! $\nu\Delta t/h^2$ from 0.016 to 3800.
 use crate::error::AslError;
 use crate::field::{Field, VectorField};
 use crate::grid::{CartesianGrid, Center};
+use crate::holes::HoleConstraints;
 use crate::krylov::Gmres;
 use crate::model::{AslModel, AslParameters, BottomBoundary, TopBoundary};
 use crate::operators::{convective_term, divergence, gradient};
@@ -66,20 +79,207 @@ pub struct ProjectionStepper {
     new_bottom: [Vec<f64>; 2],
     new_lid: [Vec<f64>; 2],
     interface: Option<InterfaceSolve>,
+    constraint: ConstraintSolve,
 }
 
-/// The interface terms of the full viscous stress and their GMRES work space.
+/// The interface terms of the full viscous stress and their band work vectors.
 #[derive(Debug)]
 struct InterfaceSolve {
     coupling: InterfaceCoupling,
-    gmres: Gmres,
-    /// Band vectors: residual, correction, and two work vectors.
-    residual: Vec<f64>,
-    correction: Vec<f64>,
+    /// Band work vectors.
     work: Vec<f64>,
+    image: Vec<f64>,
+}
+
+/// Restarted GMRES for the interface band and the hole increments, with its vectors; sized
+/// for the current number of unknowns (the vectors keep their capacity across steps).
+#[derive(Debug)]
+struct ConstraintSolve {
+    gmres: Gmres,
+    rhs: Vec<f64>,
+    residual: Vec<f64>,
+    solution: Vec<f64>,
+    increment: Vec<f64>,
     image: Vec<f64>,
     /// GMRES iterations of the last step.
     last_iterations: usize,
+    /// Force of the hole constraints on the liquid in the last step \[N\].
+    last_hole_force: [f64; 3],
+}
+
+impl ConstraintSolve {
+    fn new(restart: usize) -> Self {
+        Self {
+            gmres: Gmres::new(0, restart),
+            rhs: Vec::new(),
+            residual: Vec::new(),
+            solution: Vec::new(),
+            increment: Vec::new(),
+            image: Vec::new(),
+            last_iterations: 0,
+            last_hole_force: [0.0; 3],
+        }
+    }
+
+    fn resize(&mut self, n: usize) {
+        self.gmres.resize(n);
+        for v in [
+            &mut self.rhs,
+            &mut self.residual,
+            &mut self.solution,
+            &mut self.increment,
+            &mut self.image,
+        ] {
+            v.resize(n, 0.0);
+        }
+    }
+
+    /// Solves `op x = rhs` into `solution` by GMRES restarted every `gmres` capacity
+    /// iterations, at most `max_iterations` applications in all (the restarts' residual
+    /// evaluations included).
+    fn solve(
+        &mut self,
+        op: &mut ConstrainedOperator<'_>,
+        tolerance: f64,
+        max_iterations: usize,
+    ) -> crate::krylov::GmresOutcome {
+        self.solution.fill(0.0);
+        self.residual.copy_from_slice(&self.rhs);
+        let mut total = 0;
+        loop {
+            let outcome = self.gmres.solve(
+                |q, out| op.apply(q, out),
+                &self.residual,
+                &mut self.increment,
+                tolerance,
+            );
+            total += outcome.iterations;
+            self.solution
+                .iter_mut()
+                .zip(&self.increment)
+                .for_each(|(x, d)| *x += d);
+            if outcome.converged || total >= max_iterations || outcome.iterations == 0 {
+                return crate::krylov::GmresOutcome {
+                    iterations: total,
+                    ..outcome
+                };
+            }
+            // Restart from the true residual.
+            op.apply(&self.solution, &mut self.image);
+            total += 1;
+            self.residual
+                .iter_mut()
+                .zip(self.rhs.iter().zip(&self.image))
+                .for_each(|(r, (b, a))| *r = b - a);
+        }
+    }
+}
+
+/// The operator of the constrained solve, `x = (w, f) -> (w - B(w + E f), E^T Pi P^{-1}(w + E f))`
+/// (see the comment in [`Simulation::step`]). One application: three FFT/tridiagonal
+/// solves and one Poisson solve.
+struct ConstrainedOperator<'a> {
+    g: &'a CartesianGrid,
+    poisson: &'a mut PoissonSolver,
+    cn: [&'a XLineOperator; 2],
+    /// Work fields: the scattered unknowns, `P^{-1}` of them, the potential and its source.
+    input: &'a mut VectorField,
+    solved: &'a mut VectorField,
+    psi: &'a mut Field<Center>,
+    divergence: &'a mut Field<Center>,
+    interface: Option<&'a mut InterfaceSolve>,
+    holes: &'a HoleConstraints,
+    h: f64,
+    nb: usize,
+    /// Weight of the hole rows.
+    hole_weight: f64,
+}
+
+impl ConstrainedOperator<'_> {
+    fn apply(&mut self, q: &[f64], out: &mut [f64]) {
+        let (g, nb) = (self.g, self.nb);
+        self.input.fill(0.0);
+        if let Some(ifc) = self.interface.as_ref() {
+            ifc.coupling.scatter(&q[..nb], self.input);
+        }
+        let mut off = nb;
+        for (d, field) in [
+            self.input.x.data_mut(),
+            self.input.y.data_mut(),
+            self.input.z.data_mut(),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            for &f in &self.holes.faces[d] {
+                field[f] += q[off];
+                off += 1;
+            }
+        }
+        let spectral = self.poisson.spectral_mut();
+        spectral.solve(self.cn[0], &self.input.x, &mut self.solved.x);
+        spectral.solve(self.cn[1], &self.input.y, &mut self.solved.y);
+        spectral.solve(self.cn[1], &self.input.z, &mut self.solved.z);
+        divergence(g, self.solved, self.divergence);
+        self.divergence
+            .data_mut()
+            .par_iter_mut()
+            .for_each(|d| *d = -*d);
+        self.poisson.solve(self.divergence, self.psi);
+        if let Some(ifc) = self.interface.as_mut() {
+            let InterfaceSolve {
+                coupling, image, ..
+            } = &mut **ifc;
+            let out = &mut out[..nb];
+            coupling.gather(self.solved, image);
+            image.iter_mut().for_each(|v| *v = -*v);
+            coupling.add_gradient(2.0, self.psi, image);
+            // image = 2 G psi - z; 2 v - z = z + 2 G psi = image + 2 z.
+            coupling.gather(self.solved, out);
+            image
+                .iter_mut()
+                .zip(out.iter())
+                .for_each(|(i, z)| *i += 2.0 * z);
+            coupling.apply(self.h, image, out);
+            out.iter_mut().zip(&q[..nb]).for_each(|(o, q)| *o = q - *o);
+        }
+        let mut off = nb;
+        for (d, field) in [
+            self.solved.x.data(),
+            self.solved.y.data(),
+            self.solved.z.data(),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            for &f in &self.holes.faces[d] {
+                out[off] = self.hole_weight * (field[f] + face_gradient(g, self.psi, d, f));
+                off += 1;
+            }
+        }
+    }
+}
+
+/// The face gradient of a cell-centred scalar on face `f` (flat index) of family `d`, as
+/// [`gradient`] computes it.
+fn face_gradient(g: &CartesianGrid, phi: &Field<Center>, d: usize, f: usize) -> f64 {
+    let (nx, ny, nz) = (g.nx(), g.ny(), g.nz());
+    let plane = ny * nz;
+    let (i, j, k) = (f / plane, (f % plane) / nz, f % nz);
+    let p = phi.data();
+    match d {
+        0 if i == 0 || i == nx => 0.0,
+        0 => (p[f] - p[f - plane]) / g.dx_centres(i),
+        1 => (p[f] - p[i * plane + ((j + ny - 1) % ny) * nz + k]) / g.dy(),
+        _ => (p[f] - p[i * plane + j * nz + (k + nz - 1) % nz]) / g.dz(),
+    }
+}
+
+/// The control volume of face `f` of family `d` \[m³\].
+fn face_volume(g: &CartesianGrid, d: usize, f: usize) -> f64 {
+    let i = f / (g.ny() * g.nz());
+    let dx = if d == 0 { g.dx_centres(i) } else { g.dx(i) };
+    dx * g.dy() * g.dz()
 }
 
 impl ProjectionStepper {
@@ -118,15 +318,16 @@ impl ProjectionStepper {
                     let n = coupling.band_len();
                     InterfaceSolve {
                         coupling,
-                        gmres: Gmres::new(n, p.numerics.interface_max_iterations),
-                        residual: vec![0.0; n],
-                        correction: vec![0.0; n],
                         work: vec![0.0; n],
                         image: vec![0.0; n],
-                        last_iterations: 0,
                     }
                 },
             ),
+            constraint: ConstraintSolve::new(if p.grid.mucus_cells > 0 && p.grid.pcl_cells > 0 {
+                p.numerics.interface_max_iterations
+            } else {
+                p.numerics.hole_max_iterations
+            }),
         }
     }
 
@@ -134,10 +335,12 @@ impl ProjectionStepper {
     pub fn memory_bytes(&self) -> usize {
         let f = |v: &VectorField| 8 * (v.x.data().len() + v.y.data().len() + v.z.data().len());
         self.poisson.memory_bytes()
-            + self.interface.as_ref().map_or(0, |i| {
-                i.gmres.memory_bytes()
-                    + 8 * (i.residual.len() + i.correction.len() + i.work.len() + i.image.len())
-            })
+            + self
+                .interface
+                .as_ref()
+                .map_or(0, |i| 8 * (i.work.len() + i.image.len()))
+            + self.constraint.gmres.memory_bytes()
+            + 8 * 5 * self.constraint.rhs.capacity()
             + f(&self.rhs)
             + f(&self.convection)
             + f(&self.polymer)
@@ -273,13 +476,18 @@ impl Simulation {
     pub fn last_courant(&self) -> f64 {
         self.last_courant
     }
-    /// GMRES iterations of the interface viscous-stress solve in the last step (zero when the
-    /// first residual was already below tolerance or the model has no viscosity jump).
+    /// GMRES iterations of the constrained solve (interface viscous stress and hole
+    /// constraints) in the last step, restarts included (zero when the first residual was
+    /// already below tolerance, or there is neither a viscosity jump nor a constrained face).
     pub fn last_interface_iterations(&self) -> usize {
-        self.stepper
-            .interface
-            .as_ref()
-            .map_or(0, |i| i.last_iterations)
+        self.stepper.constraint.last_iterations
+    }
+    /// Force that the hole constraints exerted on the liquid in the last step \[N\]: the sum
+    /// over the constrained faces of $\rho f V_f/\Delta t$ (increment times control volume).
+    /// For a body moving through the liquid this is minus the hydrodynamic force on the
+    /// body's hole region.
+    pub fn hole_force(&self) -> [f64; 3] {
+        self.stepper.constraint.last_hole_force
     }
     /// Bytes of all arrays (state, stress, solver work space).
     pub fn memory_bytes(&self) -> usize {
@@ -511,71 +719,124 @@ impl Simulation {
             &mut m.velocity_old,
         );
 
-        // Implicit half of the interface terms: the system is
-        // (I - h L) a - h T'(2 v(a) - a) = b with v(a) = a + G phi(a) the projected velocity.
-        // With a = P^{-1}(b + w) for a band vector w, w solves (I - B) w = B b,
-        // B q = h T'(2 v(P^{-1} q) - P^{-1} q), by GMRES; B b is evaluated on the first solve.
-        if let Some(ifc) = s.interface.as_mut() {
-            let InterfaceSolve {
-                coupling,
-                gmres,
-                residual,
-                correction,
-                work,
-                image,
-                last_iterations,
-            } = ifc;
-            coupling.gather(&s.rhs, image);
-            let b_norm = norm2(image);
-            coupling.gather(&m.velocity_old, work);
-            coupling.gather(&m.gauge, image);
-            work.iter_mut()
-                .zip(image.iter())
-                .for_each(|(w, a)| *w = 2.0 * *w - a);
-            let scale = b_norm + h * coupling.norm_bound() * norm2(work);
-            coupling.apply(h, work, residual);
+        // The implicit half of the interface terms and the hole constraints. The system is
+        // (I - h L) a - h T'(2 v(a) - a) = b + E f with v(a) = a + G phi(a) the projected
+        // velocity and E f the increments on the constrained faces, which must end with
+        // E^T v = V. With a = P^{-1}(b + w + E f) for a band vector w, the unknowns x = (w, f)
+        // solve (w - B(w + E f), E^T Pi P^{-1}(w + E f)) = (B b, V - E^T Pi P^{-1} b),
+        // B q = h T'(2 Pi - I) P^{-1} q, by restarted GMRES; the right-hand side comes from the
+        // first solve and projection above.
+        let nb = s.interface.as_ref().map_or(0, |i| i.coupling.band_len());
+        let holes = &m.holes;
+        let nh = holes.len();
+        let cs = &mut s.constraint;
+        cs.last_iterations = 0;
+        cs.last_hole_force = [0.0; 3];
+        if nb + nh > 0 {
+            let n = nb + nh;
+            cs.resize(n);
+            let mut band_scale = 0.0;
+            if let Some(ifc) = s.interface.as_mut() {
+                let InterfaceSolve {
+                    coupling,
+                    work,
+                    image,
+                } = ifc;
+                coupling.gather(&s.rhs, image);
+                let b_norm = norm2(image);
+                coupling.gather(&m.velocity_old, work);
+                coupling.gather(&m.gauge, image);
+                work.iter_mut()
+                    .zip(image.iter())
+                    .for_each(|(w, a)| *w = 2.0 * *w - a);
+                band_scale = b_norm + h * coupling.norm_bound() * norm2(work);
+                coupling.apply(h, work, &mut cs.rhs[..nb]);
+            }
+            // The hole rows are weighted so that their residual is measured against the hole
+            // values, not against the (often much larger) interface terms.
+            let hole_weight;
+            let scale;
+            {
+                let (mut off, mut v_norm, mut v0_norm) = (nb, 0.0_f64, 0.0_f64);
+                for (d, v0) in [
+                    m.velocity_old.x.data(),
+                    m.velocity_old.y.data(),
+                    m.velocity_old.z.data(),
+                ]
+                .into_iter()
+                .enumerate()
+                {
+                    for (&f, &target) in holes.faces[d].iter().zip(&holes.values[d]) {
+                        let now = v0[f];
+                        cs.rhs[off] = target - now;
+                        v_norm += target * target;
+                        v0_norm += now * now;
+                        off += 1;
+                    }
+                }
+                let hole_scale = v_norm.sqrt() + v0_norm.sqrt();
+                hole_weight = if hole_scale > 0.0 {
+                    (band_scale / hole_scale).max(1.0)
+                } else {
+                    1.0
+                };
+                cs.rhs[nb..].iter_mut().for_each(|r| *r *= hole_weight);
+                scale = band_scale + hole_weight * hole_scale;
+            }
             let tolerance = p.numerics.interface_tolerance * scale;
-            *last_iterations = 0;
-            if norm2(residual) > tolerance {
-                // Work fields: the band right-hand side lives in velocity_old (zero elsewhere),
-                // P^{-1} of it in gauge; both are recomputed below.
-                m.velocity_old.fill(0.0);
-                let outcome = gmres.solve(
-                    |q, out| {
-                        coupling.scatter(q, &mut m.velocity_old);
-                        solve_p(&mut s.poisson, &m.velocity_old, &mut m.gauge);
-                        divergence(g, &m.gauge, &mut s.divergence);
-                        s.divergence
-                            .data_mut()
-                            .par_iter_mut()
-                            .for_each(|d| *d = -*d);
-                        s.poisson.solve(&s.divergence, &mut m.phi_old);
-                        coupling.gather(&m.gauge, image);
-                        image.iter_mut().for_each(|v| *v = -*v);
-                        coupling.add_gradient(2.0, &m.phi_old, image);
-                        // image = 2 G psi - z; 2 v - z = z + 2 G psi = image + 2 z.
-                        coupling.gather(&m.gauge, out);
-                        image
-                            .iter_mut()
-                            .zip(out.iter())
-                            .for_each(|(i, z)| *i += 2.0 * z);
-                        coupling.apply(h, image, out);
-                        out.iter_mut().zip(q).for_each(|(o, q)| *o = q - *o);
-                    },
-                    residual,
-                    correction,
-                    tolerance,
-                );
-                *last_iterations = outcome.iterations;
+            if norm2(&cs.rhs) > tolerance {
+                let max_iterations = if nh > 0 {
+                    p.numerics.hole_max_iterations
+                } else {
+                    p.numerics.interface_max_iterations
+                };
+                let (_, cn_x, cn_t) = s.crank_nicolson.as_ref().expect("set above");
+                let mut op = ConstrainedOperator {
+                    g,
+                    poisson: &mut s.poisson,
+                    cn: [cn_x, cn_t],
+                    input: &mut m.velocity_old,
+                    solved: &mut m.gauge,
+                    psi: &mut m.phi_old,
+                    divergence: &mut s.divergence,
+                    interface: s.interface.as_mut(),
+                    holes,
+                    h,
+                    nb,
+                    hole_weight,
+                };
+                let outcome = cs.solve(&mut op, tolerance, max_iterations);
+                cs.last_iterations = outcome.iterations;
                 if !outcome.converged {
                     return Err(AslError::NotConverged {
                         time: t1,
-                        solver: "interface viscous-stress GMRES",
+                        solver: if nh > 0 {
+                            "hole-constrained viscous GMRES"
+                        } else {
+                            "interface viscous-stress GMRES"
+                        },
                         iterations: outcome.iterations,
                         residual: outcome.residual / scale,
                     });
                 }
-                coupling.scatter_add(1.0, correction, &mut s.rhs);
+                if let Some(ifc) = s.interface.as_ref() {
+                    ifc.coupling
+                        .scatter_add(1.0, &cs.solution[..nb], &mut s.rhs);
+                }
+                let mut off = nb;
+                let mut force = [0.0; 3];
+                for (d, rhs) in [s.rhs.x.data_mut(), s.rhs.y.data_mut(), s.rhs.z.data_mut()]
+                    .into_iter()
+                    .enumerate()
+                {
+                    for &f in &holes.faces[d] {
+                        let inc = cs.solution[off];
+                        rhs[f] += inc;
+                        force[d] += rho * inc * face_volume(g, d, f) / dt;
+                        off += 1;
+                    }
+                }
+                cs.last_hole_force = force;
                 solve_p(&mut s.poisson, &s.rhs, &mut m.gauge);
                 project(
                     g,
@@ -587,7 +848,6 @@ impl Simulation {
                 );
             }
         }
-
         // Pressure at t^{n+1/2}.
         {
             let (phi_new, phi, lap_old, lap_new) = (&m.phi_old, &m.phi, &m.lap_phi, &s.divergence);

@@ -80,32 +80,72 @@ fn loss_of_positive_definiteness_is_reported() {
 }
 
 #[test]
-fn imposed_cell_velocities_are_applied_and_bad_indices_rejected() {
+fn imposed_cell_velocities_hold_and_bad_faces_are_rejected() {
     let mut sim = small(TopBoundary::AirShear {
         amplitude: [0.0, 0.0],
         period: 1.0,
     });
     let g = sim.model().grid().clone();
     let imposed = ImposedVelocity::cell(&g, [1, 3, 3], [0.0, 1e-5, 0.0]);
-    sim.model_mut().set_imposed_velocities(imposed.to_vec());
+    sim.model_mut()
+        .set_imposed_velocities(imposed.to_vec())
+        .unwrap();
     sim.step(1e-6).unwrap();
-    // The imposed motion drives the fluid (it is the initial value of the step).
-    let moved = sim.model().velocity().y.max_abs();
-    assert!(moved > 1e-7, "{moved:e}");
+    // The constrained faces end the step at the imposed values, and the motion drives the fluid.
+    let v = sim.model().velocity();
+    for f in &imposed {
+        let [i, j, k] = f.index;
+        let got = match f.component {
+            metachron_asl::Component::X => v.x.get(i, j, k),
+            metachron_asl::Component::Y => v.y.get(i, j, k),
+            metachron_asl::Component::Z => v.z.get(i, j, k),
+        };
+        assert!((got - f.value).abs() < 1e-12, "{f:?}: {got:e}");
+    }
+    let mut neighbours = 0;
+    for j in [2, 5] {
+        neighbours += usize::from(v.y.get(1, j, 3) > 1e-8);
+    }
+    assert_eq!(neighbours, 2, "the fluid next to the cell is dragged along");
     // The projected field stays divergence-free.
     let mut div = metachron_asl::Field::zeros(&g);
     metachron_asl::operators::divergence(&g, sim.model().velocity(), &mut div);
-    assert!(div.max_abs() * g.dx(0) < 1e-12 * moved);
-    sim.model_mut()
-        .set_imposed_velocities(vec![ImposedVelocity {
-            component: metachron_asl::Component::X,
-            index: [99, 0, 0],
-            value: 0.0,
-        }]);
-    assert!(matches!(
-        sim.step(1e-6),
-        Err(AslError::InvalidParameter { .. })
-    ));
+    assert!(div.max_abs() * g.dx(0) < 1e-12 * 1e-5);
+    let bad = |component, index, value| {
+        vec![ImposedVelocity {
+            component,
+            index,
+            value,
+        }]
+    };
+    for (list, what) in [
+        (
+            bad(metachron_asl::Component::X, [99, 0, 0], 0.0),
+            "outside the grid",
+        ),
+        (
+            bad(metachron_asl::Component::Y, [1, 0, 0], f64::NAN),
+            "not finite",
+        ),
+        (
+            [
+                bad(metachron_asl::Component::Z, [1, 0, 0], 0.0),
+                bad(metachron_asl::Component::Z, [1, 0, 0], 1.0),
+            ]
+            .concat(),
+            "listed twice",
+        ),
+    ] {
+        match sim.model_mut().set_imposed_velocities(list) {
+            Err(AslError::InvalidParameter { name, reason }) => {
+                assert_eq!(name, "imposed_velocity");
+                assert!(reason.contains(what), "{reason}");
+            }
+            other => panic!("expected InvalidParameter for {what}, got {other:?}"),
+        }
+    }
+    // The previous list is kept.
+    assert_eq!(sim.model().imposed_velocities(), &imposed[..]);
 }
 
 #[test]
@@ -133,10 +173,12 @@ fn unconverged_interface_solve_is_reported() {
         ..GridParameters::default()
     };
     p.numerics.interface_max_iterations = 1;
+    p.numerics.hole_treatment = metachron_asl::HoleTreatment::InitialValue;
     let mut sim = Simulation::new(p).unwrap();
     let g = sim.model().grid().clone();
     sim.model_mut()
-        .set_imposed_velocities(ImposedVelocity::cell(&g, [3, 5, 2], [1e-6, 1e-6, 0.0]).to_vec());
+        .set_imposed_velocities(ImposedVelocity::cell(&g, [3, 5, 2], [1e-6, 1e-6, 0.0]).to_vec())
+        .unwrap();
     match sim.step(1e-4) {
         Err(AslError::NotConverged {
             iterations,

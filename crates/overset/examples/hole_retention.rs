@@ -1,16 +1,20 @@
-//! How much of a velocity imposed on background faces survives one background step.
+//! How much of a velocity imposed on background faces holds at the end of a background step,
+//! for the two treatments of the holes.
 //!
 //! Section 4.3, step 3 of the paper writes the cilium solution into the background nodes inside
-//! the cilium grids and then advances the background from those values. `AslModel` implements
-//! exactly that (`set_imposed_velocities`: initial values of the step). This example imposes
-//! v_y = 1e-4 m/s on the y-faces of a column of cells (a cilium-sized line of holes, x from
-//! 0.25 to 6 um) in a quiescent PCL and reports, after one step of dt, the velocity left on
-//! those faces, for diffusion numbers nu dt / h^2 from 0.1 to the paper's ~4000:
+//! the cilium grids and then advances the background from those values
+//! (`HoleTreatment::InitialValue`). `HoleTreatment::Constraint` (the default) makes them
+//! constraints of the step's implicit solve instead. This example imposes v_y = 1e-4 m/s on the
+//! y-faces of a column of cells (a cilium-sized line of holes, x from 0.25 to 6 um) in a
+//! quiescent PCL and reports, after one step of dt, the mean velocity left on those faces over
+//! the imposed value, for diffusion numbers nu dt / h^2 from 0.01 to the paper's ~4000, and the
+//! GMRES iterations of the constrained step:
 //!
 //!     cargo run --release -p metachron-overset --example hole_retention
 
 use metachron_asl::{
-    AslParameters, Component, GridParameters, ImposedVelocity, Simulation, TopBoundary,
+    AslParameters, Component, GridParameters, HoleTreatment, ImposedVelocity, Simulation,
+    TopBoundary,
 };
 
 fn main() {
@@ -37,20 +41,34 @@ fn main() {
             value: 1e-4,
         })
         .collect();
-    println!(
-        "diffusion number nu dt / h^2 | dt [s] | mean v_y left on the imposed faces / imposed"
-    );
-    for dt in [1e-8, 1e-7, 1e-6, 1e-5, 2.38e-4] {
-        let mut sim = Simulation::new(params.clone()).expect("valid parameters");
-        sim.model_mut().set_imposed_velocities(imposed.clone());
-        sim.step(dt).expect("step");
-        sim.model_mut().set_imposed_velocities(Vec::new());
-        let v = &sim.model().velocity().y;
-        let left: f64 = imposed
-            .iter()
-            .map(|f| v.get(f.index[0], f.index[1], f.index[2]))
-            .sum::<f64>()
-            / (imposed.len() as f64 * 1e-4);
-        println!("{:>10.3e} | {dt:.2e} | {left:+.4}", nu * dt / (h * h));
+    println!("nu dt / h^2 | dt [s]   | left, initial value | left, constraint | GMRES iterations");
+    for dt in [1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 2.38e-4] {
+        let mut left = [0.0; 2];
+        let mut iterations = 0;
+        for (n, treatment) in [HoleTreatment::InitialValue, HoleTreatment::Constraint]
+            .into_iter()
+            .enumerate()
+        {
+            let mut p = params.clone();
+            p.numerics.hole_treatment = treatment;
+            let mut sim = Simulation::new(p).expect("valid parameters");
+            sim.model_mut()
+                .set_imposed_velocities(imposed.clone())
+                .expect("faces inside the grid");
+            sim.step(dt).expect("step");
+            iterations = sim.last_interface_iterations();
+            let v = &sim.model().velocity().y;
+            left[n] = imposed
+                .iter()
+                .map(|f| v.get(f.index[0], f.index[1], f.index[2]))
+                .sum::<f64>()
+                / (imposed.len() as f64 * 1e-4);
+        }
+        println!(
+            "{:>11.3e} | {dt:.2e} | {:>+19.6} | {:>+16.12} | {iterations}",
+            nu * dt / (h * h),
+            left[0],
+            left[1]
+        );
     }
 }
