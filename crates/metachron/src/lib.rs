@@ -4,7 +4,9 @@
 //! ([`scenario`], TOML; keys in `docs/scenario.md`), couples the slaves ([`coupling`]: Jacobi,
 //! Gauss-Seidel in a chosen order, strong coupling with rollback through the FMU state by
 //! Aitken relaxation or IQN-ILS) and writes `results.csv`, `summary.json` ([`output`]) and an SSP archive of the
-//! system ([`ssp`]). [`simulation`] ties these together for the `metachron run` command.
+//! system ([`ssp`]); [`checkpoint`] writes and reads the checkpoints a run can resume from.
+//! [`simulation`] ties these together for the `metachron run` and `metachron resume`
+//! commands.
 //!
 //! Module order is dependency order: the slave abstraction, the FMU loader that implements
 //! it, the scenario that names slaves and variables (its `[coupling]` table is
@@ -24,6 +26,8 @@ pub mod coupling;
 pub mod output;
 pub mod ssp;
 
+pub mod checkpoint;
+
 pub mod simulation;
 
 pub use coupling::{
@@ -31,5 +35,5 @@ pub use coupling::{
     StrongCoupling,
 };
 pub use scenario::{Scenario, ScenarioError};
-pub use simulation::{RunError, Simulation, run_to_dir};
+pub use simulation::{RunError, RunOptions, Simulation, resume_dir, run_to_dir};
 pub use slave::{Slave, SlaveDescription, SlaveError};

@@ -125,6 +125,7 @@ pub struct FmuArchive {
     model_identifier: String,
     guid: String,
     description: SlaveDescription,
+    can_serialize_state: bool,
     warnings: Vec<String>,
 }
 
@@ -202,6 +203,7 @@ impl FmuArchive {
             model_identifier,
             guid: model.guid.clone(),
             description,
+            can_serialize_state: cs.canGetAndSetFMUstate && cs.canSerializeFMUstate,
             warnings,
         })
     }
@@ -224,6 +226,20 @@ impl FmuArchive {
     /// The variable table and capabilities.
     pub fn description(&self) -> &SlaveDescription {
         &self.description
+    }
+
+    /// `canGetAndSetFMUstate` and `canSerializeFMUstate`: the state can go into a checkpoint.
+    pub fn can_serialize_state(&self) -> bool {
+        self.can_serialize_state
+    }
+
+    /// The extracted platform binary (`binaries/<platform>/<modelIdentifier>.<ext>`).
+    pub fn binary_path(&self) -> PathBuf {
+        self.dir.path().join(format!(
+            "binaries/{PLATFORM}/{}{}",
+            self.model_identifier,
+            fmi_rs::SHARED_LIBRARY_EXTENSION
+        ))
     }
 
     /// Problems `fmi-rs` found validating the model description (not fatal).
@@ -256,6 +272,7 @@ impl FmuArchive {
                 state: std::ptr::null_mut(),
                 log,
                 description: self.description.clone(),
+                can_serialize_state: self.can_serialize_state,
                 _archive: Rc::clone(self),
             }),
             Err(error) => {
@@ -477,6 +494,7 @@ pub struct FmuSlave {
     state: fmi2FMUstate,
     log: Arc<MessageLog>,
     description: SlaveDescription,
+    can_serialize_state: bool,
     /// Keeps the extracted binary and resources alive as long as the instance.
     _archive: Rc<FmuArchive>,
 }
@@ -594,6 +612,35 @@ impl Slave for FmuSlave {
                 "fmi2SetFMUstate before any saved state",
             ));
         }
+        let status = self.fmu.setFMUstate(self.state);
+        self.check("fmi2SetFMUstate", status)
+    }
+
+    fn serialize_state(&mut self) -> Result<Vec<u8>, SlaveError> {
+        if !self.can_serialize_state {
+            return Err(SlaveError::Unsupported(
+                "fmi2SerializeFMUstate (canSerializeFMUstate is false)",
+            ));
+        }
+        let status = self.fmu.getFMUstate(&mut self.state);
+        self.check("fmi2GetFMUstate", status)?;
+        let mut size = 0;
+        let status = self.fmu.serializedFMUstateSize(self.state, &mut size);
+        self.check("fmi2SerializedFMUstateSize", status)?;
+        let mut bytes = vec![0; size];
+        let status = self.fmu.serializeFMUstate(self.state, &mut bytes);
+        self.check("fmi2SerializeFMUstate", status)?;
+        Ok(bytes)
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), SlaveError> {
+        if !self.can_serialize_state {
+            return Err(SlaveError::Unsupported(
+                "fmi2DeSerializeFMUstate (canSerializeFMUstate is false)",
+            ));
+        }
+        let status = self.fmu.deSerializeFMUstate(bytes, &mut self.state);
+        self.check("fmi2DeSerializeFMUstate", status)?;
         let status = self.fmu.setFMUstate(self.state);
         self.check("fmi2SetFMUstate", status)
     }

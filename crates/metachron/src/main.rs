@@ -4,7 +4,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use metachron::{Scenario, run_to_dir};
+use metachron::{RunOptions, Scenario, resume_dir, run_to_dir};
 
 /// FMI 2.0 co-simulation master of metachron.
 #[derive(Debug, Parser)]
@@ -27,6 +27,23 @@ enum Command {
         /// No progress lines on stderr.
         #[arg(long)]
         quiet: bool,
+        /// Write OUT/checkpoint.bin every N communication steps (atomically; removed when
+        /// the run completes), for `metachron resume OUT`.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+        checkpoint_every: Option<u64>,
+    },
+    /// Continues the run of DIR from DIR/checkpoint.bin after a crash or a kill: the scenario
+    /// and the FMUs must be those the checkpoint was written with; results.csv continues at
+    /// the checkpoint's row, and the results are those of an uninterrupted run, bit for bit.
+    Resume {
+        /// The output folder of the run.
+        out: PathBuf,
+        /// No progress lines on stderr.
+        #[arg(long)]
+        quiet: bool,
+        /// Write checkpoints every N communication steps (default: as the checkpoint says).
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+        checkpoint_every: Option<u64>,
     },
     /// Draws the centreline of a cilium over its last beat cycle from a results.csv (like the
     /// paper's Fig. 4: red in the effective stroke, blue in the recovery stroke).
@@ -86,10 +103,22 @@ fn main() -> ExitCode {
             out,
             cilium,
         } => plot(&results, &out, cilium),
+        Command::Resume {
+            out,
+            quiet,
+            checkpoint_every,
+        } => {
+            let options = RunOptions {
+                progress: !quiet,
+                checkpoint_every,
+            };
+            report(resume_dir(&out, &options), &out)
+        }
         Command::Run {
             scenario,
             out,
             quiet,
+            checkpoint_every,
         } => {
             let scenario = match scenario {
                 Some(path) => Scenario::from_file(&path),
@@ -97,28 +126,40 @@ fn main() -> ExitCode {
                     &std::env::current_dir().unwrap_or_else(|_| PathBuf::from(".")),
                 ),
             };
+            let options = RunOptions {
+                progress: !quiet,
+                checkpoint_every,
+            };
             let result = scenario
                 .map_err(metachron::RunError::from)
-                .and_then(|s| run_to_dir(s, &out, !quiet));
-            match result {
-                Ok(summary) => {
-                    eprintln!(
-                        "metachron: {} steps to t = {} s ({}), {} rows; loop {:.3} s, master {:.3} us/step; results in {}",
-                        summary.steps,
-                        summary.end_time,
-                        summary.algorithm,
-                        summary.rows,
-                        summary.loop_seconds,
-                        summary.master_seconds_per_step * 1e6,
-                        out.display()
-                    );
-                    ExitCode::SUCCESS
-                }
-                Err(e) => {
-                    eprintln!("metachron: error: {e}");
-                    ExitCode::FAILURE
-                }
-            }
+                .and_then(|s| run_to_dir(s, &out, &options));
+            report(result, &out)
+        }
+    }
+}
+
+/// The last line of `run` and `resume`.
+fn report(
+    result: Result<metachron::output::Summary, metachron::RunError>,
+    out: &std::path::Path,
+) -> ExitCode {
+    match result {
+        Ok(summary) => {
+            eprintln!(
+                "metachron: {} steps to t = {} s ({}), {} rows; loop {:.3} s, master {:.3} us/step; results in {}",
+                summary.steps,
+                summary.end_time,
+                summary.algorithm,
+                summary.rows,
+                summary.loop_seconds,
+                summary.master_seconds_per_step * 1e6,
+                out.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("metachron: error: {e}");
+            ExitCode::FAILURE
         }
     }
 }

@@ -1,7 +1,7 @@
 //! What a run writes: `results.csv` (rows flushed as the run goes) and `summary.json`.
 
-use std::fs::File;
-use std::io::{self, BufWriter, Write};
+use std::fs::{File, OpenOptions};
+use std::io::{self, BufRead, BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -35,6 +35,59 @@ impl CsvRecorder {
             out,
             rows: 0,
         })
+    }
+
+    /// Reopens `path` to continue after `rows` rows: truncates it to `bytes` (the length
+    /// with those rows, as [`sync`](Self::sync) said when they were written), dropping
+    /// whatever was written after, and checks that what remains is the header and `rows`
+    /// rows.
+    pub fn resume(path: &Path, rows: u64, bytes: u64) -> io::Result<Self> {
+        let mut file = OpenOptions::new().read(true).write(true).open(path)?;
+        let len = file.metadata()?.len();
+        if len < bytes {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidData,
+                format!(
+                    "{len} bytes, fewer than the {bytes} bytes written when the checkpoint was: the file was truncated or replaced"
+                ),
+            ));
+        }
+        file.set_len(bytes)?;
+        let mut lines = 0u64;
+        let mut last = b'\n';
+        let mut reader = io::BufReader::new(&mut file);
+        loop {
+            let chunk = reader.fill_buf()?;
+            if chunk.is_empty() {
+                break;
+            }
+            lines += chunk.iter().filter(|&&b| b == b'\n').count() as u64;
+            last = chunk[chunk.len() - 1];
+            let n = chunk.len();
+            reader.consume(n);
+        }
+        if lines != rows + 1 || last != b'\n' {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidData,
+                format!(
+                    "the first {bytes} bytes hold {lines} lines, not the header and the {rows} rows of the checkpoint: the file was changed"
+                ),
+            ));
+        }
+        file.seek(SeekFrom::End(0))?;
+        Ok(CsvRecorder {
+            path: path.to_owned(),
+            out: BufWriter::with_capacity(1 << 16, file),
+            rows,
+        })
+    }
+
+    /// Flushes the rows to disk (`fsync`, so that they survive a crash of the machine, not
+    /// only of the process) and returns the length of the file in bytes.
+    pub fn sync(&mut self) -> io::Result<u64> {
+        self.out.flush()?;
+        self.out.get_ref().sync_data()?;
+        self.out.get_mut().stream_position()
     }
 
     /// The file written.
@@ -113,11 +166,11 @@ pub struct Summary {
     pub rows: u64,
     /// Seconds for extraction, loading and instantiation.
     pub setup_seconds: f64,
-    /// Seconds of the step loop.
+    /// Seconds of the step loop (of the resumed part, for a resumed run).
     pub loop_seconds: f64,
     /// Seconds of the step loop spent in the master (outside FMU calls), writing rows included.
     pub master_seconds: f64,
-    /// Master seconds per accepted step.
+    /// Master seconds per accepted step (of the resumed part, for a resumed run).
     pub master_seconds_per_step: f64,
     /// Seconds of the step loop inside each instance's calls.
     pub instances: Vec<InstanceTime>,

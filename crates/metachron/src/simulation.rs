@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::time::{Duration, Instant};
 
+use crate::checkpoint::{self, Checkpoint, CheckpointError, FmuIdentity, ScenarioIdentity};
 use crate::coupling::{
     Aitken, CoupledSystem, CouplingAlgorithm, CouplingError, GaussSeidel, IqnIls, Jacobi,
     StrongCoupling,
@@ -30,6 +31,9 @@ pub enum RunError {
         /// The cause.
         source: Box<CouplingError>,
     },
+    /// A checkpoint cannot be written, or the run cannot be resumed from one.
+    #[error(transparent)]
+    Checkpoint(#[from] Box<CheckpointError>),
     /// An output file cannot be written.
     #[error("{}: cannot write: {source}", path.display())]
     Output {
@@ -38,6 +42,33 @@ pub enum RunError {
         /// The cause.
         source: io::Error,
     },
+}
+
+impl From<CheckpointError> for RunError {
+    fn from(e: CheckpointError) -> Self {
+        RunError::Checkpoint(Box::new(e))
+    }
+}
+
+/// How a run writes checkpoints (see [`crate::checkpoint`]).
+#[derive(Debug, Clone)]
+pub struct Checkpointing {
+    /// Communication steps between checkpoints.
+    pub every: u64,
+    /// The checkpoint file.
+    pub path: PathBuf,
+    scenario: ScenarioIdentity,
+    fmus: Vec<FmuIdentity>,
+}
+
+/// Options of [`run_to_dir`] and [`resume_dir`].
+#[derive(Debug, Clone, Default)]
+pub struct RunOptions {
+    /// Progress lines on stderr.
+    pub progress: bool,
+    /// Write a checkpoint every this many communication steps (`--checkpoint-every`; a
+    /// resumed run keeps the interval of its checkpoint unless this is given).
+    pub checkpoint_every: Option<u64>,
 }
 
 /// A loaded, resolved scenario, ready to run.
@@ -137,6 +168,46 @@ impl Simulation {
             .collect()
     }
 
+    /// The FMUs as a checkpoint identifies them (GUID, hashes of archive and binary).
+    pub fn fmu_identities(&self) -> Result<Vec<FmuIdentity>, CheckpointError> {
+        self.archives
+            .iter()
+            .zip(&self.plan.instances)
+            .map(|(archive, instance)| {
+                let hash = |path: &Path| {
+                    checkpoint::sha256_file(path).map_err(|source| CheckpointError::Io {
+                        path: path.to_owned(),
+                        source,
+                    })
+                };
+                Ok(FmuIdentity {
+                    instance: instance.clone(),
+                    path: archive.path().to_owned(),
+                    guid: archive.guid().to_owned(),
+                    archive_sha256: hash(archive.path())?,
+                    binary_sha256: hash(&archive.binary_path())?,
+                })
+            })
+            .collect()
+    }
+
+    /// Checkpoints into `path` every `every` communication steps, after checking that
+    /// every FMU can serialize its state.
+    pub fn checkpointing(&self, every: u64, path: &Path) -> Result<Checkpointing, CheckpointError> {
+        if let Some(i) = self.archives.iter().position(|a| !a.can_serialize_state()) {
+            return Err(CheckpointError::Unsupported {
+                instance: self.plan.instances[i].clone(),
+                fmu: self.archives[i].path().to_owned(),
+            });
+        }
+        Ok(Checkpointing {
+            every: every.max(1),
+            path: path.to_owned(),
+            scenario: ScenarioIdentity::of(&self.scenario)?,
+            fmus: self.fmu_identities()?,
+        })
+    }
+
     /// Writes the system as an SSP archive.
     pub fn write_ssp(&self, path: &Path) -> Result<(), RunError> {
         let descriptions: Vec<&SlaveDescription> =
@@ -154,12 +225,32 @@ impl Simulation {
     /// false and the error), after flushing the rows written so far.
     pub fn run(
         &mut self,
+        recorder: Option<&mut CsvRecorder>,
+        progress: bool,
+    ) -> (Summary, Option<RunError>) {
+        self.run_checkpointed(recorder, progress, None, None)
+    }
+
+    /// [`run`](Self::run), writing checkpoints as `checkpointing` says, and continuing from
+    /// `resume` (a checkpoint of this scenario and these FMUs, `recorder` reopened at its
+    /// row) instead of the start time when given.
+    pub fn run_checkpointed(
+        &mut self,
         mut recorder: Option<&mut CsvRecorder>,
         progress: bool,
+        checkpointing: Option<&Checkpointing>,
+        resume: Option<Checkpoint>,
     ) -> (Summary, Option<RunError>) {
         let started = Instant::now();
         let mut end_time = self.scenario.start_time;
-        let result = self.run_loop(&mut recorder, progress, &mut end_time);
+        let steps_before = resume.as_ref().map_or(0, |c| c.system.counters.steps);
+        let result = self.run_loop(
+            &mut recorder,
+            progress,
+            &mut end_time,
+            checkpointing,
+            resume,
+        );
         let loop_time = started.elapsed();
         let mut error = result.err();
         if let Some(r) = recorder.as_deref_mut()
@@ -200,8 +291,8 @@ impl Simulation {
             setup_seconds: seconds(self.setup),
             loop_seconds: seconds(loop_time),
             master_seconds: master,
-            master_seconds_per_step: if counters.steps > 0 {
-                master / counters.steps as f64
+            master_seconds_per_step: if counters.steps > steps_before {
+                master / (counters.steps - steps_before) as f64
             } else {
                 0.0
             },
@@ -276,11 +367,41 @@ impl Simulation {
             .initialize(s.start_time, s.stop_time, &self.plan)
     }
 
+    /// Sets the system and the algorithm to the state of `checkpoint` (after [`prepare`](
+    /// Self::prepare)) and returns the communication point it is at.
+    fn restore_checkpoint(&mut self, checkpoint: Checkpoint, path: &Path) -> Result<u64, RunError> {
+        let mismatch = |message: String| CheckpointError::Mismatch {
+            checkpoint: path.to_owned(),
+            message,
+        };
+        if checkpoint.slaves.len() != self.system.len() {
+            return Err(mismatch(format!(
+                "{} FMU states for {} instances",
+                checkpoint.slaves.len(),
+                self.system.len()
+            ))
+            .into());
+        }
+        self.system
+            .deserialize_slaves(checkpoint.time, &checkpoint.slaves)
+            .map_err(|source| RunError::Coupling {
+                file: path.to_owned(),
+                source: Box::new(source),
+            })?;
+        self.system.set_state(checkpoint.system).map_err(mismatch)?;
+        self.algorithm
+            .set_state(checkpoint.algorithm)
+            .map_err(mismatch)?;
+        Ok(checkpoint.point)
+    }
+
     fn run_loop(
         &mut self,
         recorder: &mut Option<&mut CsvRecorder>,
         progress: bool,
         end_time: &mut f64,
+        checkpointing: Option<&Checkpointing>,
+        resume: Option<Checkpoint>,
     ) -> Result<(), RunError> {
         let s = &self.scenario;
         let file = s.file.clone();
@@ -289,6 +410,11 @@ impl Simulation {
             source: Box::new(source),
         };
         self.prepare().map_err(coupling)?;
+        let first = match (resume, checkpointing) {
+            (Some(c), Some(cp)) => self.restore_checkpoint(c, &cp.path)?,
+            (Some(c), None) => self.restore_checkpoint(c, Path::new(checkpoint::FILE))?,
+            (None, _) => 0,
+        };
         let s = &self.scenario;
         let halve = (s.coupling.on_discard == OnDiscard::Halve).then_some(s.coupling.min_step);
         let n = s.communication_points();
@@ -309,8 +435,11 @@ impl Simulation {
             }
             Ok(())
         };
-        record(&mut self.system, recorder, s.start_time)?;
-        for k in 0..n {
+        if first == 0 {
+            record(&mut self.system, recorder, s.start_time)?;
+        }
+        *end_time = s.time_at(first);
+        for k in first..n {
             let (t0, t1) = (s.time_at(k), s.time_at(k + 1));
             self.system
                 .advance_interval(self.algorithm.as_mut(), t0, t1, halve)
@@ -318,6 +447,18 @@ impl Simulation {
             *end_time = t1;
             if (k + 1) % every == 0 || k + 1 == n {
                 record(&mut self.system, recorder, t1)?;
+            }
+            if let Some(cp) = checkpointing
+                && (k + 1) % cp.every == 0
+                && k + 1 < n
+            {
+                write_checkpoint(
+                    &mut self.system,
+                    self.algorithm.as_ref(),
+                    cp,
+                    (k + 1, t1),
+                    recorder,
+                )?;
             }
             let now = self.system.charge_master();
             if now - last_report >= interval {
@@ -343,6 +484,47 @@ impl Simulation {
         self.system.terminate(s.stop_time).map_err(coupling)?;
         Ok(())
     }
+}
+
+/// Writes the checkpoint of communication point `point` (index and time) with the rows of
+/// `recorder` so far (flushed to disk first).
+fn write_checkpoint(
+    system: &mut CoupledSystem,
+    algorithm: &dyn CouplingAlgorithm,
+    cp: &Checkpointing,
+    point: (u64, f64),
+    recorder: &mut Option<&mut CsvRecorder>,
+) -> Result<(), RunError> {
+    let (rows, results_bytes) = match recorder.as_deref_mut() {
+        Some(r) => (
+            r.rows(),
+            r.sync().map_err(|source| RunError::Output {
+                path: r.path().to_owned(),
+                source,
+            })?,
+        ),
+        None => (0, 0),
+    };
+    let slaves = system
+        .serialize_slaves(point.1)
+        .map_err(|source| RunError::Coupling {
+            file: cp.path.clone(),
+            source: Box::new(source),
+        })?;
+    let checkpoint = Checkpoint {
+        scenario: cp.scenario.clone(),
+        fmus: cp.fmus.clone(),
+        every: cp.every,
+        point: point.0,
+        time: point.1,
+        rows,
+        results_bytes,
+        system: system.state(),
+        algorithm: algorithm.state(),
+        slaves,
+    };
+    checkpoint.write(&cp.path)?;
+    Ok(())
 }
 
 /// The algorithm of the scenario's `[coupling]` table for `system` (the strong-coupling ones
@@ -378,32 +560,114 @@ fn build_algorithm(
 }
 
 /// `metachron run`: runs `scenario`, writing `results.csv`, `summary.json` and `system.ssp`
-/// into `out` (created if needed). Returns the summary, or the first error (after writing
-/// what could be written).
-pub fn run_to_dir(scenario: Scenario, out: &Path, progress: bool) -> Result<Summary, RunError> {
-    let out_err = |path: &Path| {
-        let path = path.to_owned();
-        move |source| RunError::Output { path, source }
-    };
+/// into `out` (created if needed), and `checkpoint.bin` as `options` say (removed when the
+/// run completes). Returns the summary, or the first error (after writing what could be
+/// written).
+pub fn run_to_dir(
+    scenario: Scenario,
+    out: &Path,
+    options: &RunOptions,
+) -> Result<Summary, RunError> {
     std::fs::create_dir_all(out).map_err(out_err(out))?;
-    let mut simulation = Simulation::new(scenario)?;
+    let simulation = Simulation::new(scenario)?;
     for w in simulation.warnings() {
         eprintln!("metachron: warning: {w}");
     }
+    let checkpointing = match options.checkpoint_every {
+        Some(every) => Some(simulation.checkpointing(every, &out.join(checkpoint::FILE))?),
+        None => None,
+    };
     simulation.write_ssp(&out.join("system.ssp"))?;
     let csv = out.join("results.csv");
     let mut recorder = CsvRecorder::create(&csv, &simulation.columns()).map_err(out_err(&csv))?;
-    let (summary, error) = simulation.run(Some(&mut recorder), progress);
+    finish(simulation, &mut recorder, out, options, checkpointing, None)
+}
+
+/// `metachron resume`: continues the run of `out` from `out/checkpoint.bin`, after checking
+/// that the scenario and the FMUs are those it was written with; truncates `results.csv` to
+/// the rows of the checkpoint and appends the rest. The results are those of an
+/// uninterrupted run, bit for bit.
+pub fn resume_dir(out: &Path, options: &RunOptions) -> Result<Summary, RunError> {
+    let path = out.join(checkpoint::FILE);
+    let checkpoint = Checkpoint::read(&path)?;
+    let scenario = checkpoint.scenario.load(&path)?;
+    let simulation = Simulation::new(scenario)?;
+    for w in simulation.warnings() {
+        eprintln!("metachron: warning: {w}");
+    }
+    checkpoint.check_fmus(&path, &simulation.fmu_identities()?)?;
+    let every = options.checkpoint_every.unwrap_or(checkpoint.every);
+    let checkpointing = simulation.checkpointing(every, &path)?;
+    let csv = out.join("results.csv");
+    let mut recorder = CsvRecorder::resume(&csv, checkpoint.rows, checkpoint.results_bytes)
+        .map_err(|e| CheckpointError::Results {
+            path: csv.clone(),
+            message: format!(
+                "cannot continue it from the checkpoint {}: {e}",
+                path.display()
+            ),
+        })?;
+    if options.progress {
+        eprintln!(
+            "metachron: resuming at t = {} s (communication point {}, {} rows)",
+            checkpoint.time, checkpoint.point, checkpoint.rows
+        );
+    }
+    finish(
+        simulation,
+        &mut recorder,
+        out,
+        options,
+        Some(checkpointing),
+        Some(checkpoint),
+    )
+}
+
+fn out_err(path: &Path) -> impl FnOnce(io::Error) -> RunError + use<> {
+    let path = path.to_owned();
+    move |source| RunError::Output { path, source }
+}
+
+/// Runs (or resumes) `simulation` into `out`: summary, beat plot, and the checkpoint
+/// removed when the run completes.
+fn finish(
+    mut simulation: Simulation,
+    recorder: &mut CsvRecorder,
+    out: &Path,
+    options: &RunOptions,
+    checkpointing: Option<Checkpointing>,
+    resume: Option<Checkpoint>,
+) -> Result<Summary, RunError> {
+    let csv = recorder.path().to_owned();
+    let (summary, error) = simulation.run_checkpointed(
+        Some(recorder),
+        options.progress,
+        checkpointing.as_ref(),
+        resume,
+    );
     let json = out.join("summary.json");
     summary.write(&json).map_err(out_err(&json))?;
     if let Some(png) = plot_beat(&csv, out)
-        && progress
+        && options.progress
     {
         eprintln!("metachron: beat of the first cilium in {}", png.display());
     }
     match error {
         Some(e) => Err(e),
-        None => Ok(summary),
+        None => {
+            if let Some(cp) = &checkpointing {
+                match std::fs::remove_file(&cp.path) {
+                    Err(e) if e.kind() != io::ErrorKind::NotFound => {
+                        return Err(RunError::Output {
+                            path: cp.path.clone(),
+                            source: e,
+                        });
+                    }
+                    _ => {}
+                }
+            }
+            Ok(summary)
+        }
     }
 }
 

@@ -197,6 +197,18 @@ pub trait Slave {
     fn save_state(&mut self) -> Result<(), SlaveError>;
     /// Restores the state saved last by [`save_state`](Slave::save_state).
     fn restore_state(&mut self) -> Result<(), SlaveError>;
+    /// The complete current state as bytes, for a checkpoint (`fmi2GetFMUstate` into the
+    /// rollback slot, overwriting it, then `fmi2SerializeFMUstate`). The default: unsupported.
+    fn serialize_state(&mut self) -> Result<Vec<u8>, SlaveError> {
+        Err(SlaveError::Unsupported("fmi2SerializeFMUstate"))
+    }
+    /// Continues from bytes of [`serialize_state`](Slave::serialize_state)
+    /// (`fmi2DeSerializeFMUstate` into the rollback slot, then `fmi2SetFMUstate`). The
+    /// default: unsupported.
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), SlaveError> {
+        let _ = bytes;
+        Err(SlaveError::Unsupported("fmi2DeSerializeFMUstate"))
+    }
     /// Ends the simulation.
     fn terminate(&mut self) -> Result<(), SlaveError>;
 }

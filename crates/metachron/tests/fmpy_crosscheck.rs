@@ -63,7 +63,12 @@ fn metachron(dir: &Path, text: &str) -> PathBuf {
     let file = dir.join("scenario.toml");
     std::fs::write(&file, text).unwrap();
     let scenario = Scenario::from_file(&file).expect("scenario");
-    run_to_dir(scenario, &dir.join("out"), false).expect("metachron runs");
+    run_to_dir(
+        scenario,
+        &dir.join("out"),
+        &metachron::RunOptions::default(),
+    )
+    .expect("metachron runs");
     file
 }
 

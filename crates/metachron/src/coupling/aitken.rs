@@ -1,5 +1,6 @@
 //! Aitken's dynamic relaxation (Küttler & Wall 2008) for the strong coupling of `strong.rs`.
 
+use super::AccelerationState;
 use super::scaling::InterfaceScaling;
 use super::settings::AitkenSettings;
 use super::strong::Acceleration;
@@ -82,4 +83,18 @@ impl Acceleration for Aitken {
     }
 
     fn end_step(&mut self, _accepted: bool) {}
+
+    fn state(&self) -> AccelerationState {
+        AccelerationState::Aitken { omega: self.omega }
+    }
+
+    fn set_state(&mut self, state: AccelerationState) -> Result<(), String> {
+        match state {
+            AccelerationState::Aitken { omega } => {
+                self.omega = omega;
+                Ok(())
+            }
+            other => Err(format!("aitken cannot continue from {other:?}")),
+        }
+    }
 }

@@ -32,6 +32,7 @@
 
 use std::collections::VecDeque;
 
+use super::AccelerationState;
 use super::scaling::InterfaceScaling;
 use super::settings::{IqnIlsSettings, QrFilter};
 use super::strong::Acceleration;
@@ -341,5 +342,56 @@ impl Acceleration for IqnIls {
                 self.spare.push(column);
             }
         }
+    }
+
+    fn state(&self) -> AccelerationState {
+        AccelerationState::IqnIls {
+            window: self.window,
+            filtered: self.filtered,
+            columns: self
+                .columns
+                .iter()
+                .map(|c| (c.window, c.dr.clone(), c.dg.clone()))
+                .collect(),
+        }
+    }
+
+    fn set_state(&mut self, state: AccelerationState) -> Result<(), String> {
+        let AccelerationState::IqnIls {
+            window,
+            filtered,
+            columns,
+        } = state
+        else {
+            return Err(format!("iqn-ils cannot continue from {state:?}"));
+        };
+        if columns.len() > self.max_columns {
+            return Err(format!(
+                "the checkpoint has {} columns, max_columns is {}",
+                columns.len(),
+                self.max_columns
+            ));
+        }
+        if let Some((_, dr, dg)) = columns
+            .iter()
+            .find(|(_, dr, dg)| dr.len() != self.n || dg.len() != self.n)
+        {
+            return Err(format!(
+                "a column of the checkpoint has {} and {} values, the system has {} coupled inputs",
+                dr.len(),
+                dg.len(),
+                self.n
+            ));
+        }
+        self.window = window;
+        self.filtered = filtered;
+        self.spare.extend(self.columns.drain(..));
+        self.columns.extend(
+            columns
+                .into_iter()
+                .map(|(window, dr, dg)| Column { window, dr, dg }),
+        );
+        self.has_previous = false;
+        Ok(())
     }
 }

@@ -19,6 +19,8 @@
 
 use std::fmt;
 
+use serde::{Deserialize, Serialize};
+
 use crate::slave::SlaveError;
 
 mod aitken;
@@ -37,7 +39,7 @@ pub use iqn_ils::IqnIls;
 pub use jacobi::Jacobi;
 pub use scaling::{InterfaceScaling, UnknownQuantity};
 pub use strong::{Acceleration, StrongCoupling};
-pub use system::{CoupledSystem, Inputs, Stopwatch};
+pub use system::{CoupledSystem, Inputs, Stopwatch, SystemState};
 
 /// Why the coupled simulation stopped.
 #[derive(Debug, thiserror::Error)]
@@ -152,7 +154,7 @@ pub enum CouplingError {
 }
 
 /// Counters of a run.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counters {
     /// Accepted steps (a halved communication step counts each of its pieces).
     pub steps: u64,
@@ -192,6 +194,58 @@ pub trait CouplingAlgorithm: fmt::Debug {
         t: f64,
         h: f64,
     ) -> Result<StepResult, CouplingError>;
+    /// What the algorithm carries from one communication step to the next (for a
+    /// checkpoint). The default: nothing.
+    fn state(&self) -> AlgorithmState {
+        AlgorithmState::Stateless
+    }
+    /// Continues from a [`state`](Self::state) of the same algorithm on the same system; an
+    /// error says why the state does not fit.
+    fn set_state(&mut self, state: AlgorithmState) -> Result<(), String> {
+        match state {
+            AlgorithmState::Stateless => Ok(()),
+            other => Err(format!(
+                "{} keeps no state between steps, the checkpoint holds {other:?}",
+                self.name()
+            )),
+        }
+    }
+}
+
+/// What a coupling algorithm carries from one communication step to the next: with the FMU
+/// states and the exchange buffers, what a checkpoint needs so that a resumed run continues
+/// bit for bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum AlgorithmState {
+    /// Nothing (Jacobi, Gauss-Seidel).
+    Stateless,
+    /// A strong coupling: the scale of each coupled quantity (automatic scales grow over the
+    /// run) and the state of the acceleration.
+    Strong {
+        /// [`InterfaceScaling`]'s scale per quantity.
+        scales: Vec<f64>,
+        /// The acceleration's state.
+        acceleration: AccelerationState,
+    },
+}
+
+/// The state an [`Acceleration`] carries between steps.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum AccelerationState {
+    /// Aitken: the relaxation factor of the last iteration (it restarts at every step).
+    Aitken {
+        /// $\omega$.
+        omega: f64,
+    },
+    /// IQN-ILS: the step counter and the columns kept from past steps.
+    IqnIls {
+        /// The number of the current step (window).
+        window: u64,
+        /// Columns dropped by the filter so far.
+        filtered: u64,
+        /// Per column, newest first: its window, $\Delta r$ and $\Delta \tilde x$.
+        columns: Vec<(u64, Vec<f64>, Vec<f64>)>,
+    },
 }
 
 #[cfg(test)]

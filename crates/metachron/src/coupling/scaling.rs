@@ -139,6 +139,21 @@ impl InterfaceScaling {
         worst
     }
 
+    /// Sets the scales (those of [`scales`](Self::scales), from a checkpoint); an error when
+    /// their number differs from the number of quantities.
+    pub fn set_scales(&mut self, scales: &[f64]) -> Result<(), String> {
+        if scales.len() != self.scale.len() {
+            return Err(format!(
+                "{} coupled quantities, the checkpoint has scales of {}",
+                self.scale.len(),
+                scales.len()
+            ));
+        }
+        self.scale.copy_from_slice(scales);
+        self.update_weights();
+        Ok(())
+    }
+
     fn update_weights(&mut self) {
         for c in 0..self.quantity.len() {
             let s = self.scale[self.quantity[c]];

@@ -21,7 +21,10 @@ use std::fmt;
 use super::scaling::{InterfaceScaling, UnknownQuantity};
 use super::settings::Convergence;
 use super::sweep::sweep;
-use super::{CoupledSystem, CouplingAlgorithm, CouplingError, Inputs, StepResult};
+use super::{
+    AccelerationState, AlgorithmState, CoupledSystem, CouplingAlgorithm, CouplingError, Inputs,
+    StepResult,
+};
 
 /// Progress is a new smallest largest scaled residual of the step, smaller by at least this
 /// fraction (so that round-off does not count as progress).
@@ -48,6 +51,12 @@ pub trait Acceleration: fmt::Debug {
     /// The step was accepted (`true`) or an FMU discarded it and it will be retried with a
     /// smaller step (`false`).
     fn end_step(&mut self, accepted: bool);
+
+    /// What it carries from one step to the next (for a checkpoint).
+    fn state(&self) -> AccelerationState;
+
+    /// Continues from a [`state`](Self::state); an error says why it does not fit.
+    fn set_state(&mut self, state: AccelerationState) -> Result<(), String>;
 }
 
 /// The fixed-point iteration of a step with rollback, accelerated by `A`.
@@ -185,5 +194,28 @@ impl<A: Acceleration> CouplingAlgorithm for StrongCoupling<A> {
             std::mem::swap(&mut self.iterate, &mut self.next);
         }
         Err(self.failure(sys, t, self.max_iterations, worst, best, since_best))
+    }
+
+    fn state(&self) -> AlgorithmState {
+        AlgorithmState::Strong {
+            scales: self.scaling.scales().map(|(_, s)| s).collect(),
+            acceleration: self.acceleration.state(),
+        }
+    }
+
+    fn set_state(&mut self, state: AlgorithmState) -> Result<(), String> {
+        match state {
+            AlgorithmState::Strong {
+                scales,
+                acceleration,
+            } => {
+                self.scaling.set_scales(&scales)?;
+                self.acceleration.set_state(acceleration)
+            }
+            AlgorithmState::Stateless => Err(format!(
+                "{} needs the state of its acceleration, the checkpoint holds none",
+                self.name()
+            )),
+        }
     }
 }

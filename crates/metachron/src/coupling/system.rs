@@ -9,6 +9,8 @@ use std::fmt;
 use std::ops::Range;
 use std::time::{Duration, Instant};
 
+use serde::{Deserialize, Serialize};
+
 use super::{Counters, CouplingAlgorithm, CouplingError, StepResult};
 use crate::scenario::{SystemPlan, VarRef};
 use crate::slave::{Causality, Slave, SlaveError, StepOutcome, VariableType};
@@ -73,6 +75,20 @@ pub enum Inputs {
     Gather,
     /// Set the current contents of the `inputs` buffer (an iterate of a strong coupling).
     Iterate,
+}
+
+/// The master's part of the system's state at a communication point, for a checkpoint:
+/// the exchange buffers, which outputs have been read since the last step, and the counters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SystemState {
+    /// The Real outputs as last read.
+    pub outputs: Vec<f64>,
+    /// The connected inputs, one per connection.
+    pub inputs: Vec<f64>,
+    /// Per instance: its outputs were read after its last step.
+    pub fresh: Vec<bool>,
+    /// The counters.
+    pub counters: Counters,
 }
 
 /// The slaves and the preallocated exchange buffers.
@@ -582,6 +598,59 @@ impl CoupledSystem {
             };
         }
         Ok(&self.record_values)
+    }
+
+    /// The master's part of the state (see [`SystemState`]).
+    pub fn state(&self) -> SystemState {
+        SystemState {
+            outputs: self.outputs.clone(),
+            inputs: self.inputs.clone(),
+            fresh: self.fresh.clone(),
+            counters: self.counters,
+        }
+    }
+
+    /// Continues from a [`state`](Self::state) of a system with the same plan; an error says
+    /// what does not fit.
+    pub fn set_state(&mut self, state: SystemState) -> Result<(), String> {
+        let sizes = |s: &SystemState| (s.outputs.len(), s.inputs.len(), s.fresh.len());
+        let here = (self.outputs.len(), self.inputs.len(), self.fresh.len());
+        if sizes(&state) != here {
+            return Err(format!(
+                "the system has (outputs, inputs, instances) = {here:?}, the checkpoint {:?}",
+                sizes(&state)
+            ));
+        }
+        self.outputs = state.outputs;
+        self.inputs = state.inputs;
+        self.fresh = state.fresh;
+        self.counters = state.counters;
+        Ok(())
+    }
+
+    /// Every slave's serialized state (see [`Slave::serialize_state`]), in instance order.
+    pub fn serialize_slaves(&mut self, t: f64) -> Result<Vec<Vec<u8>>, CouplingError> {
+        let master = self.master_bucket();
+        self.clock.lap(master);
+        let mut states = Vec::with_capacity(self.slaves.len());
+        for i in 0..self.slaves.len() {
+            let bytes = self.slaves[i]
+                .serialize_state()
+                .map_err(|e| self.slave_error(t, i, e))?;
+            states.push(bytes);
+            self.clock.lap(i);
+        }
+        Ok(states)
+    }
+
+    /// Sets every slave's state from bytes of [`serialize_slaves`](Self::serialize_slaves).
+    pub fn deserialize_slaves(&mut self, t: f64, states: &[Vec<u8>]) -> Result<(), CouplingError> {
+        for (i, bytes) in states.iter().enumerate().take(self.slaves.len()) {
+            self.slaves[i]
+                .deserialize_state(bytes)
+                .map_err(|e| self.slave_error(t, i, e))?;
+        }
+        Ok(())
     }
 
     /// Terminates every slave.
