@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FilamentPassive" guid="{73c260ab-2824-581a-a8e5-d95c61c89d77}" description="Row of 1 elastic cilia (21 nodes each), clamped at the epithelium and driven by a travelling active moment; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FilamentPassive" guid="{8dfda1e8-5132-5101-95cc-0adcf8bb8ca3}" description="Row of 1 elastic cilia (21 nodes each), clamped at the epithelium and driven by a travelling active moment; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FilamentPassive" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -8,6 +8,7 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Informational messages of the model"/>
@@ -789,6 +790,12 @@
     <ScalarVariable name="cilium[1].phase" valueReference="383" description="Beat phase omega t - phi, unwrapped of cilium 1" causality="output" variability="continuous" initial="calculated"><Real unit="rad"/></ScalarVariable>
     <!-- index 385 -->
     <ScalarVariable name="cilium[1].power" valueReference="384" description="Mechanical power of the active forcing of cilium 1" causality="output" variability="continuous" initial="calculated"><Real unit="W"/></ScalarVariable>
+    <!-- index 386 -->
+    <ScalarVariable name="phase_adaptation" valueReference="385" description="Adapt each cilium&apos;s phase after every step to reduce the work of its active moment (paper Section 5, true), or keep the phases fixed (false)" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- index 387 -->
+    <ScalarVariable name="phase_rule" valueReference="386" description="Phase adaptation rule: &quot;gradient&quot; (rate-limited gradient flow on the work of the last beat cycle) or &quot;paper&quot; (the paper&apos;s update, fixed point at phi = 0)" causality="parameter" variability="fixed" initial="exact"><String start="gradient"/></ScalarVariable>
+    <!-- index 388 -->
+    <ScalarVariable name="phase_rate" valueReference="387" description="Bound on |d phi/dt| of the gradient phase rule" causality="parameter" variability="fixed" initial="exact"><Real unit="rad/s" min="0.0" start="8.79645943005142"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

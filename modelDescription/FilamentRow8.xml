@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FilamentRow8" guid="{444ed8ae-024d-54f2-bf0a-66a65c53a1ad}" description="Row of 8 elastic cilia (21 nodes each), clamped at the epithelium and driven by a travelling active moment; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FilamentRow8" guid="{e0124525-2199-597d-ab71-cbcd9a0c07e3}" description="Row of 8 elastic cilia (21 nodes each), clamped at the epithelium and driven by a travelling active moment; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FilamentRow8" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -8,6 +8,7 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Informational messages of the model"/>
@@ -6179,6 +6180,12 @@
     <ScalarVariable name="cilium[8].phase" valueReference="3078" description="Beat phase omega t - phi, unwrapped of cilium 8" causality="output" variability="continuous" initial="calculated"><Real unit="rad"/></ScalarVariable>
     <!-- index 3080 -->
     <ScalarVariable name="cilium[8].power" valueReference="3079" description="Mechanical power of the active forcing of cilium 8" causality="output" variability="continuous" initial="calculated"><Real unit="W"/></ScalarVariable>
+    <!-- index 3081 -->
+    <ScalarVariable name="phase_adaptation" valueReference="3080" description="Adapt each cilium&apos;s phase after every step to reduce the work of its active moment (paper Section 5, true), or keep the phases fixed (false)" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- index 3082 -->
+    <ScalarVariable name="phase_rule" valueReference="3081" description="Phase adaptation rule: &quot;gradient&quot; (rate-limited gradient flow on the work of the last beat cycle) or &quot;paper&quot; (the paper&apos;s update, fixed point at phi = 0)" causality="parameter" variability="fixed" initial="exact"><String start="gradient"/></ScalarVariable>
+    <!-- index 3083 -->
+    <ScalarVariable name="phase_rate" valueReference="3082" description="Bound on |d phi/dt| of the gradient phase rule" causality="parameter" variability="fixed" initial="exact"><Real unit="rad/s" min="0.0" start="8.79645943005142"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

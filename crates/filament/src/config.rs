@@ -164,6 +164,12 @@ impl ActiveMoment {
         sample_linear(&self.mean, s / length)
             + sample_linear(&self.amplitude, s / length) * arg.cos()
     }
+
+    /// The oscillating amplitude m_1(s) \[N m\] at arc length `s` \[m\] of a cilium of length
+    /// `length`.
+    pub fn amplitude_at(&self, s: f64, length: f64) -> f64 {
+        sample_linear(&self.amplitude, s / length)
+    }
 }
 
 impl FilamentConfig {

@@ -201,6 +201,14 @@ impl FilamentState {
     pub fn beat_phase(&self, filament: &Filament) -> f64 {
         filament.beat_phase(self)
     }
+
+    /// Sets the phase offset $\phi$ \[rad\] of the active moment from now on (phase
+    /// adaptation); the shape and its history are kept.
+    pub fn set_phase_offset(&mut self, phase: f64) -> Result<(), FilamentError> {
+        crate::config::finite("phase", phase)?;
+        self.phase = phase;
+        Ok(())
+    }
 }
 
 /// A filament model: validated configuration plus the precomputed discretisation.
@@ -282,6 +290,58 @@ impl Filament {
     /// paper's $\phi$ is a phase lag: a cilium with larger $\phi$ beats later.
     pub fn beat_phase(&self, state: &FilamentState) -> f64 {
         self.config.active.angular_frequency() * state.time - state.phase
+    }
+
+    /// The work of the oscillating active moment over the step from `before` to `after`
+    /// (consecutive states of one cilium) as a function of the moment's phase φ:
+    /// `W(φ) = α cos φ − β sin φ` \[J\], returned as `(α, β)`. With the bend
+    /// $\Delta_b = \theta_b - \theta_{b-1}$ linear over the step,
+    ///
+    /// $$ W(\phi) = \sum_b m_1(s_b)\,[\Delta_b^{n+1} - \Delta_b^n]
+    ///    \int_0^1 \cos(k s_b - \omega (t^n + \xi \Delta t) + \phi)\,d\xi , $$
+    ///
+    /// the ξ integral exact, `cos(a − c/2) sin(c/2)/(c/2)` with `c = ω Δt`. The static moment
+    /// m_0 does not depend on φ and is left out (over a periodic beat it does no work). At the
+    /// cilium's own phase it is the active work of the step to second order in Δt, as
+    /// [`FilamentState::active_power`] is its power (`tests/adaptation.rs`). This is the W
+    /// the phase rules of `metachron_interface::phase` descend.
+    pub fn active_work_harmonics(
+        &self,
+        before: &FilamentState,
+        after: &FilamentState,
+    ) -> Result<(f64, f64), FilamentError> {
+        let n = self.segments();
+        if before.angles.len() != n || after.angles.len() != n {
+            return Err(FilamentError::WrongLength {
+                quantity: "angles",
+                expected: n,
+                got: before.angles.len().min(after.angles.len()),
+            });
+        }
+        let dt = after.time - before.time;
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(FilamentError::InvalidStep {
+                time: before.time,
+                dt,
+            });
+        }
+        let active = &self.config.active;
+        let omega = active.angular_frequency();
+        let c = omega * dt;
+        let half = 0.5 * c;
+        let sinc = if half == 0.0 { 1.0 } else { half.sin() / half };
+        let length = self.config.filament.length;
+        let delta = |angles: &[f64], b: usize| angles[b] - if b == 0 { 0.0 } else { angles[b - 1] };
+        let (mut alpha, mut beta) = (0.0, 0.0);
+        for b in 0..n {
+            let s = b as f64 * self.h;
+            let w = active.amplitude_at(s, length)
+                * (delta(&after.angles, b) - delta(&before.angles, b));
+            let (sn, cs) = (active.wavenumber * s - omega * before.time - half).sin_cos();
+            alpha += w * cs * sinc;
+            beta += w * sn * sinc;
+        }
+        Ok((alpha, beta))
     }
 
     /// Bending energy of a state \[J\] (without the active term).

@@ -10,12 +10,20 @@
 //! `cilium[i].theta0` \[rad\] is set: it then starts as a circular arc bent towards +y whose
 //! tangent turns by `theta0` from the clamp to the tip (segment angles `theta0 (k + 1/2) / N_s`
 //! at the segment midpoints). Tests release such a bend to measure the relaxation time.
+//!
+//! The boolean parameter `phase_adaptation` (default false) turns on the phase adaptation of
+//! the paper's Section 5 for the filament: after every step each cilium shifts the phase φ of
+//! its active moment by the rule `phase_rule` (`"gradient"`, the default: a gradient flow on
+//! the work of its active moment over the last beat cycle, at most `phase_rate` rad/s fast,
+//! default 0.1 ω; `"paper"`: the paper's update), `metachron_interface::phase`,
+//! `docs/phase.md`.
 
 use metachron_filament::{
     ActiveMoment, Filament, FilamentConfig, FilamentError, FilamentParams, FilamentState,
     IntegrationParameters, NodeLoads,
 };
 use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
+use metachron_interface::phase::{PhaseAdaptation, PhaseRule, WorkHarmonics};
 use metachron_interface::{
     CiliaLayout, Field, Identity, Role, Row, Shape, Slot, StructureInterface, fields,
 };
@@ -55,7 +63,30 @@ impl Config {
     fn interface(&self) -> StructureInterface {
         StructureInterface::new(&self.row, self.filament.segments + 1)
     }
+
+    /// The start values of the phase adaptation parameters: off, the gradient rule, at most a
+    /// tenth of the beat's angular frequency.
+    fn adaptation(&self) -> Adaptation {
+        Adaptation {
+            on: false,
+            rule: PhaseRule::Gradient,
+            rate: 0.1 * self.active.angular_frequency(),
+        }
+    }
 }
+
+/// The phase adaptation parameters `phase_adaptation`, `phase_rule`, `phase_rate` (after the
+/// per-cilium variables, in that order).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Adaptation {
+    on: bool,
+    rule: PhaseRule,
+    /// Bound on |dφ/dt| of the gradient rule \[rad/s\].
+    rate: f64,
+}
+
+/// Position of `phase_rate` after the per-cilium variables.
+const PHASE_RATE: usize = 2;
 
 /// Initial bend of a cilium \[rad\] (structure-only parameter, see the crate docs).
 const INITIAL_BEND: Field = Field {
@@ -95,6 +126,8 @@ struct Saved {
     interface: StructureInterface,
     bends: Vec<f64>,
     states: Vec<FilamentState>,
+    adapt: Adaptation,
+    adaptations: Vec<PhaseAdaptation>,
 }
 
 /// The filament FMU.
@@ -112,6 +145,10 @@ pub struct FilamentFmu {
     states: Vec<FilamentState>,
     /// Copy of the states before a step, restored if any cilium fails.
     backup: Vec<FilamentState>,
+    /// Phase adaptation: on or off, rule and rate.
+    adapt: Adaptation,
+    /// Each cilium's phase adaptation and the work of its recent past (empty when off).
+    adaptations: Vec<PhaseAdaptation>,
 }
 
 impl TryFrom<Saved> for FilamentFmu {
@@ -128,6 +165,8 @@ impl TryFrom<Saved> for FilamentFmu {
             bends: s.bends,
             backup: s.states.clone(),
             states: s.states,
+            adapt: s.adapt,
+            adaptations: s.adaptations,
         })
     }
 }
@@ -140,6 +179,8 @@ impl From<FilamentFmu> for Saved {
             interface: m.interface,
             bends: m.bends,
             states: m.states,
+            adapt: m.adapt,
+            adaptations: m.adaptations,
         }
     }
 }
@@ -185,6 +226,19 @@ impl FilamentFmu {
                 expected: e.to_string(),
             })?;
         }
+        self.adaptations = if self.adapt.on {
+            let c = &self.config;
+            let adaptation =
+                PhaseAdaptation::new(self.adapt.rule, self.adapt.rate, 1.0 / c.active.frequency)
+                    .map_err(|expected| ModelError::InvalidValue {
+                        variable: "phase_rate".into(),
+                        value: self.adapt.rate.to_string(),
+                        expected,
+                    })?;
+            vec![adaptation; self.states.len()]
+        } else {
+            Vec::new()
+        };
         self.interface.mark_built();
         Ok(())
     }
@@ -215,10 +269,33 @@ impl FmuModel for FilamentFmu {
 
     fn variables(c: &Config) -> Vec<Variable> {
         let (layout, start) = (c.layout(), c.interface());
-        layout.variables(
+        let mut variables = layout.variables(
             |slot| start.get(&layout, slot).unwrap_or(0.0),
             |_| Vec::new(),
-        )
+        );
+        let adapt = c.adaptation();
+        variables.push(Variable::boolean_parameter(
+            "phase_adaptation",
+            "Adapt each cilium's phase after every step to reduce the work of its active moment \
+             (paper Section 5, true), or keep the phases fixed (false)",
+            adapt.on,
+        ));
+        variables.push(Variable::string_parameter(
+            "phase_rule",
+            "Phase adaptation rule: \"gradient\" (rate-limited gradient flow on the work of the \
+             last beat cycle) or \"paper\" (the paper's update, fixed point at phi = 0)",
+            adapt.rule.name(),
+        ));
+        variables.push(
+            Variable::real_parameter(
+                "phase_rate",
+                "Bound on |d phi/dt| of the gradient phase rule",
+                Some("rad/s"),
+                adapt.rate,
+            )
+            .min(0.0),
+        );
+        variables
     }
 
     fn instantiate(c: &Config, _: &Logger) -> Result<Self, ModelError> {
@@ -242,6 +319,8 @@ impl FmuModel for FilamentFmu {
             filament,
             interface,
             bends: vec![0.0; c.row.count],
+            adapt: c.adaptation(),
+            adaptations: Vec::new(),
         })
     }
 
@@ -263,7 +342,9 @@ impl FmuModel for FilamentFmu {
 
     fn do_step(&mut self, _: f64, h: f64, _: &Logger) -> Result<StepResult, ModelError> {
         self.backup.clone_from(&self.states);
+        let adaptations_before = self.adaptations.clone();
         let filament = &self.filament;
+        let adaptations = &mut self.adaptations;
         let result = self
             .states
             .par_iter_mut()
@@ -273,26 +354,47 @@ impl FmuModel for FilamentFmu {
                     .par_iter()
                     .zip(self.interface.resistance().par_iter()),
             )
+            .zip(self.backup.par_iter())
             .enumerate()
-            .try_for_each(|(i, (state, (force, resistance)))| {
+            .map(|(i, ((state, (force, resistance)), before))| {
                 let loads = NodeLoads {
                     force,
                     resistance: Some(resistance),
                 };
                 filament
                     .step(state, h, &loads)
-                    .map(|_| ())
+                    .map_err(|e| model_error(i, e))?;
+                // the work of the step as a function of the phase, for the phase rule
+                filament
+                    .active_work_harmonics(before, state)
+                    .map(|(alpha, beta)| WorkHarmonics { alpha, beta })
                     .map_err(|e| model_error(i, e))
+            })
+            .collect::<Result<Vec<_>, _>>()
+            .and_then(|works| {
+                for (i, (a, w)) in adaptations.iter_mut().zip(&works).enumerate() {
+                    let state = &mut self.states[i];
+                    let next = a.update(state.phase_offset(), w, h);
+                    state
+                        .set_phase_offset(next)
+                        .map_err(|e| model_error(i, e))?;
+                }
+                Ok(())
             });
         if result.is_err() {
             std::mem::swap(&mut self.states, &mut self.backup);
+            self.adaptations = adaptations_before;
         }
         result.map(|()| StepResult::Completed)
     }
 
     fn get_real(&self, vr: u32) -> f64 {
         let Some(slot) = self.layout.locate(vr) else {
-            return f64::NAN;
+            return if vr as usize == self.layout.len() + PHASE_RATE {
+                self.adapt.rate
+            } else {
+                f64::NAN
+            };
         };
         let Slot {
             cilium: i, index, ..
@@ -310,6 +412,17 @@ impl FmuModel for FilamentFmu {
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
         let Some(slot) = self.layout.locate(vr) else {
+            if vr as usize == self.layout.len() + PHASE_RATE {
+                if !(value.is_finite() && value >= 0.0) {
+                    return Err(ModelError::InvalidValue {
+                        variable: "phase_rate".into(),
+                        value: value.to_string(),
+                        expected: "a finite rate >= 0 rad/s".into(),
+                    });
+                }
+                self.adapt.rate = value;
+                self.interface.mark_stale();
+            }
             return Ok(());
         };
         if slot.field == THETA0 {
@@ -318,6 +431,31 @@ impl FmuModel for FilamentFmu {
         } else {
             self.interface.set(&self.layout, slot, value);
         }
+        Ok(())
+    }
+
+    fn get_boolean(&self, _: u32) -> bool {
+        self.adapt.on
+    }
+
+    fn set_boolean(&mut self, _: u32, value: bool) -> Result<(), ModelError> {
+        self.adapt.on = value;
+        self.interface.mark_stale();
+        Ok(())
+    }
+
+    fn get_string(&self, _: u32) -> String {
+        self.adapt.rule.name().to_owned()
+    }
+
+    fn set_string(&mut self, _: u32, value: &str) -> Result<(), ModelError> {
+        self.adapt.rule =
+            PhaseRule::from_name(value).map_err(|expected| ModelError::InvalidValue {
+                variable: "phase_rule".into(),
+                value: value.to_owned(),
+                expected,
+            })?;
+        self.interface.mark_stale();
         Ok(())
     }
 }
