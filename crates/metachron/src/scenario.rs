@@ -152,6 +152,29 @@ struct FmuToml {
     parameters: BTreeMap<String, toml::Value>,
     #[serde(default)]
     logging: bool,
+    #[serde(default)]
+    random_phases: Option<RandomPhases>,
+}
+
+/// `random_phases = { seed = N }` of an `[[fmu]]` entry: every parameter `cilium[i].phi` of
+/// the instance not given in `parameters` starts at [`random_phase`]`(seed, i)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RandomPhases {
+    /// Seed of the generator.
+    pub seed: u64,
+}
+
+/// The random initial phase of cilium `cilium` (1-based, as in its name) for `seed`, uniform
+/// in [0, 2π) \[rad\]: SplitMix64 (Steele, Lea & Flood 2014) of `seed` advanced `cilium`
+/// times, its top 53 bits as a fraction of 2π. Each cilium's phase depends on the seed and its
+/// index only, not on how many cilia the FMU has.
+pub fn random_phase(seed: u64, cilium: u64) -> f64 {
+    let mut z = seed.wrapping_add(cilium.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1u64 << 53) as f64 * std::f64::consts::TAU
 }
 
 #[derive(Debug, Deserialize)]
@@ -196,6 +219,8 @@ pub struct FmuEntry {
     pub parameters: BTreeMap<String, toml::Value>,
     /// `loggingOn` for the instance.
     pub logging: bool,
+    /// Random initial phases `cilium[i].phi` from a seed (those not in `parameters`).
+    pub random_phases: Option<RandomPhases>,
 }
 
 /// An `inst.var` reference as written in the file.
@@ -421,6 +446,7 @@ impl Scenario {
                 path,
                 parameters: fmu.parameters,
                 logging: fmu.logging,
+                random_phases: fmu.random_phases,
             });
         }
         let names: Vec<String> = fmus.iter().map(|f| f.name.clone()).collect();
@@ -757,6 +783,38 @@ impl Scenario {
                     },
                     start,
                 ));
+            }
+            if let Some(random) = fmu.random_phases {
+                let phases: Vec<(usize, u64)> = d
+                    .variables
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, v)| {
+                        v.causality == Causality::Parameter
+                            && v.variable_type == VariableType::Real
+                            && !fmu.parameters.contains_key(&v.name)
+                    })
+                    .filter_map(|(index, v)| {
+                        let cilium = v.name.strip_prefix("cilium[")?.strip_suffix("].phi")?;
+                        Some((index, cilium.parse().ok()?))
+                    })
+                    .collect();
+                if phases.is_empty() && !d.variables.iter().any(|v| v.name.ends_with("].phi")) {
+                    return Err(value_error(
+                        format!("fmu[{i}].random_phases"),
+                        "an FMU with Real parameters `cilium[i].phi`".to_owned(),
+                        format!("instance `{}` ({}) has none", fmu.name, d.model_name),
+                    ));
+                }
+                for (index, cilium) in phases {
+                    start_values.push((
+                        VarRef {
+                            instance: i,
+                            variable: index,
+                        },
+                        StartValue::Real(random_phase(random.seed, cilium)),
+                    ));
+                }
             }
         }
 
