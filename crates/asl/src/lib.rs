@@ -45,7 +45,7 @@ pub use grid::{
 pub use holes::{HoleConstraints, HoleTreatment};
 pub use model::{
     AslModel, AslParameters, BottomBoundary, Component, ImposedVelocity, NumericalParameters,
-    TopBoundary,
+    TimeScheme, TopBoundary,
 };
 pub use poisson::{PoissonSolver, SpectralLineSolver, XLineOperator};
 pub use time_stepping::{ProjectionStepper, Simulation};

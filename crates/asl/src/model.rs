@@ -79,6 +79,24 @@ pub struct NumericalParameters {
     /// returns [`AslError::NotConverged`].
     #[serde(default = "default_hole_iterations")]
     pub hole_max_iterations: usize,
+    /// Time discretisation of the viscous terms (default: Crank-Nicolson, eq. 15).
+    #[serde(default)]
+    pub time_scheme: TimeScheme,
+}
+
+/// Time discretisation of the viscous step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TimeScheme {
+    /// Crank-Nicolson with the extrapolations of eq. 15 (the paper's scheme; default). Its
+    /// amplification factor tends to -1 for the grid-scale modes at large `nu dt / h^2`, so
+    /// what excites them (moving holes, a sudden start) rings from step to step.
+    #[default]
+    CrankNicolson,
+    /// Second-order backward differentiation (variable step, backward Euler for the first step
+    /// after a restart): L-stable, so the grid-scale modes are damped at any `nu dt / h^2`.
+    /// The convection is extrapolated to the new level and the pressure is at `t^{n+1}`.
+    Bdf2,
 }
 
 fn default_hole_iterations() -> usize {
@@ -101,6 +119,7 @@ impl Default for NumericalParameters {
             interface_max_iterations: default_interface_iterations(),
             hole_treatment: HoleTreatment::default(),
             hole_max_iterations: default_hole_iterations(),
+            time_scheme: TimeScheme::default(),
         }
     }
 }
@@ -252,6 +271,10 @@ pub struct AslModel {
     pub(crate) velocity_old: VectorField,
     /// Gauge velocity $\vec a^n = \vec v^n - \nabla\phi^n$ \[m/s\] (eq. 13).
     pub(crate) gauge: VectorField,
+    /// $\vec a^{n-1}$ \[m/s\] (BDF2 only).
+    pub(crate) gauge_old: VectorField,
+    /// Length of the last step \[s\] (BDF2 step ratio).
+    pub(crate) last_dt: f64,
     /// Gauge potential $\phi^n$ \[m²/s\].
     pub(crate) phi: Field<Center>,
     /// $\phi^{n-1}$.
@@ -318,6 +341,8 @@ impl AslModel {
             velocity: VectorField::zeros(&grid),
             velocity_old: VectorField::zeros(&grid),
             gauge: VectorField::zeros(&grid),
+            gauge_old: VectorField::zeros(&grid),
+            last_dt: 0.0,
             phi: Field::zeros(&grid),
             phi_old: Field::zeros(&grid),
             lap_phi: Field::zeros(&grid),
@@ -391,6 +416,7 @@ impl AslModel {
         self.velocity.copy_from(v);
         self.velocity_old.copy_from(v);
         self.gauge.copy_from(v);
+        self.gauge_old.copy_from(v);
         for f in [&mut self.phi, &mut self.phi_old, &mut self.lap_phi] {
             f.fill(0.0);
         }

@@ -26,6 +26,15 @@
 //! 6. pressure $p^{n+1/2} = -\rho(\phi^{n+1}-\phi^n)/\Delta t + \mu\nabla_h^2\phi^{n+1/2}$;
 //! 7. NaN checks.
 //!
+//! **BDF2** ([`crate::TimeScheme::Bdf2`]): step 4 becomes
+//! $\rho(\alpha_0\vec a^{n+1} - (1+\omega)\vec a^n + \tfrac{\omega^2}{1+\omega}\vec a^{n-1})/\Delta t +
+//! \rho[(1+\omega)N^n - \omega N^{n-1}] = (L + T'(2\Pi - I))\vec a^{n+1} + \nabla\cdot\tau^{n+1} + \vec f$
+//! with $\omega = \Delta t/\Delta t_{prev}$, $\alpha_0 = (1+2\omega)/(1+\omega)$ (backward Euler
+//! after a restart), the same implicit operator with $h = \Delta t/(\alpha_0\rho)$, and the
+//! pressure is
+//! $p^{n+1} = -\rho(\alpha_0\phi^{n+1} - (1+\omega)\phi^n + \tfrac{\omega^2}{1+\omega}\phi^{n-1})/\Delta t +
+//! \mu\nabla_h^2\phi^{n+1}$.
+//!
 //! **Why step 4 is the full stress.** The discrete stress divergence is
 //! $V = L + T' + G(\mu D\,\cdot)$, and $D\vec v = 0$, so the momentum equation for $\vec v$ is
 //! $\rho\,\delta_t\vec v = -Gp + \tfrac12 (L + T')(\vec v^n + \vec v^{n+1}) + \dots$. With
@@ -59,7 +68,7 @@ use crate::field::{Field, VectorField};
 use crate::grid::{CartesianGrid, Center};
 use crate::holes::HoleConstraints;
 use crate::krylov::Gmres;
-use crate::model::{AslModel, AslParameters, BottomBoundary, TopBoundary};
+use crate::model::{AslModel, AslParameters, BottomBoundary, TimeScheme, TopBoundary};
 use crate::operators::{convective_term, divergence, gradient};
 use crate::poisson::{PoissonSolver, XLineOperator};
 use crate::stokes::{InterfaceCoupling, TangentialCondition, ViscousOperator};
@@ -71,7 +80,10 @@ pub struct ProjectionStepper {
     poisson: PoissonSolver,
     viscous_normal: ViscousOperator,
     viscous_tangential: ViscousOperator,
+    /// `I - h L` for the normal and tangential components, keyed by `h`.
     crank_nicolson: Option<(f64, XLineOperator, XLineOperator)>,
+    /// phi^{n-1} kept through the step (BDF2 pressure).
+    phi_prev: Field<Center>,
     rhs: VectorField,
     convection: VectorField,
     polymer: VectorField,
@@ -307,6 +319,7 @@ impl ProjectionStepper {
                 top,
             ),
             crank_nicolson: None,
+            phi_prev: Field::zeros(g),
             rhs: VectorField::zeros(g),
             convection: VectorField::zeros(g),
             polymer: VectorField::zeros(g),
@@ -344,7 +357,7 @@ impl ProjectionStepper {
             + f(&self.rhs)
             + f(&self.convection)
             + f(&self.polymer)
-            + 8 * self.divergence.data().len()
+            + 8 * (self.divergence.data().len() + self.phi_prev.data().len())
     }
 
     /// The Poisson solver (also usable on its own).
@@ -429,6 +442,21 @@ fn project(
     v.axpy(1.0, a);
 }
 
+/// `out = c_new a + c_old a_old + extra`, the BDF2 history, for one component.
+fn combine_levels(
+    out: &mut [f64],
+    a: &[f64],
+    a_old: &[f64],
+    c_new: f64,
+    c_old: f64,
+    extra: impl Fn(usize) -> f64 + Sync,
+) {
+    out.par_iter_mut()
+        .zip(a.par_iter().zip(a_old.par_iter()))
+        .enumerate()
+        .for_each(|(n, (o, (a, b)))| *o = c_new * a + c_old * b + extra(n));
+}
+
 /// `out = a + h * out + c * (source)`, the explicit half of Crank-Nicolson, for one component.
 fn combine(out: &mut [f64], a: &[f64], h: f64, extra: impl Fn(usize) -> f64 + Sync) {
     out.par_iter_mut()
@@ -483,7 +511,9 @@ impl Simulation {
         self.stepper.constraint.last_iterations
     }
     /// Force that the hole constraints exerted on the liquid in the last step \[N\]: the sum
-    /// over the constrained faces of $\rho f V_f/\Delta t$ (increment times control volume).
+    /// over the constrained faces of the increment times the control volume over the factor of
+    /// the force densities in the right-hand side ($\rho f V_f/\Delta t$ for Crank-Nicolson,
+    /// $\alpha_0\rho f V_f/\Delta t$ for BDF2).
     /// For a body moving through the liquid this is minus the hydrodynamic force on the
     /// body's hole region.
     pub fn hole_force(&self) -> [f64; 3] {
@@ -497,6 +527,7 @@ impl Simulation {
         v(&m.velocity)
             + v(&m.velocity_old)
             + v(&m.gauge)
+            + v(&m.gauge_old)
             + v(&m.convection_old)
             + v(&m.polymer_force)
             + s(&m.phi)
@@ -540,9 +571,41 @@ impl Simulation {
             let pcl = g.pcl_cells();
             convective_term(g, &m.velocity, |i| i > pcl, |i| i >= pcl, &mut s.convection);
         }
-        let (w_new, w_old) = if m.history { (1.5, -0.5) } else { (1.0, 0.0) };
+        // Time-scheme coefficients. Crank-Nicolson: rhs = a^n + h L a^n + (dt/rho) S with
+        // h = dt/(2 rho) and S the sources at n+1/2. BDF2 with step ratio w = dt/dt_prev:
+        // rhs = c_new a^n + c_old a^{n-1} + h S^{n+1} with h = dt/(alpha_0 rho),
+        // alpha_0 = (1+2w)/(1+w), c_new = (1+w)/alpha_0, c_old = -w^2/((1+w) alpha_0); its first
+        // step is backward Euler. Explicit terms are extrapolated with (e_new, e_old).
+        let bdf = p.numerics.time_scheme == TimeScheme::Bdf2;
+        let (h, c_new, c_old, e_new, e_old) = match (bdf, m.history) {
+            (false, true) => (dt / (2.0 * rho), 1.0, 0.0, 1.5, -0.5),
+            (false, false) => (dt / (2.0 * rho), 1.0, 0.0, 1.0, 0.0),
+            (true, true) => {
+                let w = dt / m.last_dt;
+                let a0 = (1.0 + 2.0 * w) / (1.0 + w);
+                (
+                    dt / (a0 * rho),
+                    (1.0 + w) / a0,
+                    -(w * w / (1.0 + w)) / a0,
+                    1.0 + w,
+                    -w,
+                )
+            }
+            (true, false) => (dt / rho, 1.0, 0.0, 1.0, 0.0),
+        };
+        // Multiplier of the force densities in the right-hand side.
+        let c = if bdf { h } else { dt / rho };
+        let c_conv = if bdf { h * rho } else { dt };
+        // Weights of the boundary gauge values and the polymer force at the two levels.
+        let (old_level, polymer_new, polymer_old) = if bdf {
+            (0.0, 1.0, 0.0)
+        } else {
+            (1.0, 0.5, 0.5)
+        };
 
-        // Viscoelastic stress: tau^{n+1/2} = (tau^n + tau^{n+1}) / 2.
+        // Viscoelastic stress: tau^{n+1/2} = (tau^n + tau^{n+1}) / 2 (Crank-Nicolson) or
+        // tau^{n+1} (BDF2), advanced with the velocity extrapolated to n+1/2.
+        let (w_new, w_old) = if m.history { (1.5, -0.5) } else { (1.0, 0.0) };
         let top_is_traction = matches!(p.top, TopBoundary::AirShear { .. });
         if let Some(stress) = m.stress.as_mut() {
             if !m.polymer_force_valid {
@@ -556,72 +619,93 @@ impl Simulation {
             stress.add_divergence(g, 1.0, !top_is_traction, &mut s.polymer);
         }
 
-        // Crank-Nicolson operators for this dt (cached).
-        let h = dt / (2.0 * rho);
-        if s.crank_nicolson.as_ref().is_none_or(|c| c.0 != dt) {
+        // Implicit operators I - h L for this h (cached).
+        if s.crank_nicolson.as_ref().is_none_or(|c| c.0 != h) {
             s.crank_nicolson = Some((
-                dt,
+                h,
                 s.viscous_normal.crank_nicolson(h),
                 s.viscous_tangential.crank_nicolson(h),
             ));
         }
+        if bdf {
+            s.phi_prev.copy_from(&m.phi_old);
+        }
 
-        // Explicit part and sources: rhs = a + h L a + dt/rho (-rho N + div tau + f).
+        // Explicit part and sources: rhs = base + c (-rho N + div tau + f).
         let polymer_on = m.stress.is_some();
         let body = m.body_force_field.as_ref();
         let fb = p.body_force;
-        let c = dt / rho;
         {
             let (conv, conv_old) = (&s.convection, &m.convection_old);
             let (pol, pol_old) = (&s.polymer, &m.polymer_force);
-            s.viscous_normal.apply(g, &m.gauge.x, &mut s.rhs.x);
-            combine(s.rhs.x.data_mut(), m.gauge.x.data(), h, |n| {
-                let f = n / plane;
-                if f == 0 || f == nx {
-                    return f64::NAN; // pinned rows, overwritten below
-                }
-                let mut e = c * fb[0];
+            let source = |d: usize, n: usize| {
+                let pick = |v: &VectorField| match d {
+                    0 => v.x.data()[n],
+                    1 => v.y.data()[n],
+                    _ => v.z.data()[n],
+                };
+                let mut e = c * fb[d];
                 if convect {
-                    e -= dt * (w_new * conv.x.data()[n] + w_old * conv_old.x.data()[n]);
+                    e -= c_conv * (e_new * pick(conv) + e_old * pick(conv_old));
                 }
                 if polymer_on {
-                    e += 0.5 * c * (pol.x.data()[n] + pol_old.x.data()[n]);
+                    e += c * (polymer_new * pick(pol) + polymer_old * pick(pol_old));
                 }
                 if let Some(b) = body {
-                    e += c * b.x.data()[n];
+                    e += c * pick(b);
                 }
                 e
-            });
+            };
+            let old = &m.gauge_old;
+            if bdf {
+                combine_levels(
+                    s.rhs.x.data_mut(),
+                    m.gauge.x.data(),
+                    old.x.data(),
+                    c_new,
+                    c_old,
+                    |n| {
+                        let f = n / plane;
+                        if f == 0 || f == nx {
+                            f64::NAN
+                        } else {
+                            source(0, n)
+                        }
+                    },
+                );
+                combine_levels(
+                    s.rhs.y.data_mut(),
+                    m.gauge.y.data(),
+                    old.y.data(),
+                    c_new,
+                    c_old,
+                    |n| source(1, n),
+                );
+                combine_levels(
+                    s.rhs.z.data_mut(),
+                    m.gauge.z.data(),
+                    old.z.data(),
+                    c_new,
+                    c_old,
+                    |n| source(2, n),
+                );
+            } else {
+                s.viscous_normal.apply(g, &m.gauge.x, &mut s.rhs.x);
+                combine(s.rhs.x.data_mut(), m.gauge.x.data(), h, |n| {
+                    let f = n / plane;
+                    if f == 0 || f == nx {
+                        f64::NAN // pinned rows, overwritten below
+                    } else {
+                        source(0, n)
+                    }
+                });
+                s.viscous_tangential.apply(g, &m.gauge.y, &mut s.rhs.y);
+                combine(s.rhs.y.data_mut(), m.gauge.y.data(), h, |n| source(1, n));
+                s.viscous_tangential.apply(g, &m.gauge.z, &mut s.rhs.z);
+                combine(s.rhs.z.data_mut(), m.gauge.z.data(), h, |n| source(2, n));
+            }
             s.rhs.x.plane_mut(0).fill(0.0);
             s.rhs.x.plane_mut(nx).fill(0.0);
-            s.viscous_tangential.apply(g, &m.gauge.y, &mut s.rhs.y);
-            combine(s.rhs.y.data_mut(), m.gauge.y.data(), h, |n| {
-                let mut e = c * fb[1];
-                if convect {
-                    e -= dt * (w_new * conv.y.data()[n] + w_old * conv_old.y.data()[n]);
-                }
-                if polymer_on {
-                    e += 0.5 * c * (pol.y.data()[n] + pol_old.y.data()[n]);
-                }
-                if let Some(b) = body {
-                    e += c * b.y.data()[n];
-                }
-                e
-            });
-            s.viscous_tangential.apply(g, &m.gauge.z, &mut s.rhs.z);
-            combine(s.rhs.z.data_mut(), m.gauge.z.data(), h, |n| {
-                let mut e = c * fb[2];
-                if convect {
-                    e -= dt * (w_new * conv.z.data()[n] + w_old * conv_old.z.data()[n]);
-                }
-                if polymer_on {
-                    e += 0.5 * c * (pol.z.data()[n] + pol_old.z.data()[n]);
-                }
-                if let Some(b) = body {
-                    e += c * b.z.data()[n];
-                }
-                e
-            });
         }
 
         // Boundary values of the tangential gauge velocity (eq. 15) and surface traction.
@@ -633,13 +717,15 @@ impl Simulation {
                 (phi.get(i, j, k) - phi.get(i, j, (k + nz - 1) % nz)) / g.dz()
             }
         };
+        // phi^{n+1} extrapolated: 2 phi^n - phi^{n-1} (eq. 15), or with the BDF2 step ratio.
+        let (x_new, x_old) = if bdf { (e_new, e_old) } else { (2.0, -1.0) };
         if p.bottom == BottomBoundary::NoSlip {
             let bc = s.viscous_tangential.bottom_coefficient;
             for comp in 0..2 {
                 let new = &mut s.new_bottom[comp];
                 for (n, v) in new.iter_mut().enumerate() {
-                    *v = -(2.0 * tangential_phi(&m.phi, 0, comp, n)
-                        - tangential_phi(&m.phi_old, 0, comp, n));
+                    *v = -(x_new * tangential_phi(&m.phi, 0, comp, n)
+                        + x_old * tangential_phi(&m.phi_old, 0, comp, n));
                 }
                 let rhs = if comp == 0 {
                     s.rhs.y.plane_mut(0)
@@ -647,7 +733,7 @@ impl Simulation {
                     s.rhs.z.plane_mut(0)
                 };
                 for ((r, a), b) in rhs.iter_mut().zip(new.iter()).zip(&m.bottom_gauge[comp]) {
-                    *r += h * bc * (a + b);
+                    *r += h * bc * (a + old_level * b);
                 }
             }
         }
@@ -655,7 +741,11 @@ impl Simulation {
             TopBoundary::AirShear { .. } => {
                 let (s0, s1) = (p.top.traction(t0), p.top.traction(t1));
                 let q = c / g.dx(nx - 1);
-                let add = [q * 0.5 * (s0[0] + s1[0]), q * 0.5 * (s0[1] + s1[1])];
+                let add = if bdf {
+                    [q * s1[0], q * s1[1]]
+                } else {
+                    [q * 0.5 * (s0[0] + s1[0]), q * 0.5 * (s0[1] + s1[1])]
+                };
                 s.rhs
                     .y
                     .plane_mut(nx - 1)
@@ -673,8 +763,8 @@ impl Simulation {
                     let new = &mut s.new_lid[comp];
                     for (n, v) in new.iter_mut().enumerate() {
                         *v = lid
-                            - (2.0 * tangential_phi(&m.phi, nx - 1, comp, n)
-                                - tangential_phi(&m.phi_old, nx - 1, comp, n));
+                            - (x_new * tangential_phi(&m.phi, nx - 1, comp, n)
+                                + x_old * tangential_phi(&m.phi_old, nx - 1, comp, n));
                     }
                     let rhs = if comp == 0 {
                         s.rhs.y.plane_mut(nx - 1)
@@ -682,14 +772,18 @@ impl Simulation {
                         s.rhs.z.plane_mut(nx - 1)
                     };
                     for ((r, a), b) in rhs.iter_mut().zip(new.iter()).zip(&m.lid_gauge[comp]) {
-                        *r += h * tc * (a + b);
+                        *r += h * tc * (a + old_level * b);
                     }
                 }
             }
         }
+        if bdf {
+            m.gauge_old.copy_from(&m.gauge);
+        }
 
-        // Explicit half of the interface terms: h T'(a^n + 2 G phi^n) = h T'(2 v^n - a^n).
-        if let Some(ifc) = s.interface.as_mut() {
+        // Explicit half of the interface terms (Crank-Nicolson only):
+        // h T'(a^n + 2 G phi^n) = h T'(2 v^n - a^n).
+        if let Some(ifc) = s.interface.as_mut().filter(|_| !bdf) {
             ifc.coupling.gather(&m.velocity, &mut ifc.work);
             ifc.coupling.gather(&m.gauge, &mut ifc.image);
             ifc.work
@@ -832,7 +926,7 @@ impl Simulation {
                     for &f in &holes.faces[d] {
                         let inc = cs.solution[off];
                         rhs[f] += inc;
-                        force[d] += rho * inc * face_volume(g, d, f) / dt;
+                        force[d] += inc * face_volume(g, d, f) / c;
                         off += 1;
                     }
                 }
@@ -851,6 +945,7 @@ impl Simulation {
         // Pressure at t^{n+1/2}.
         {
             let (phi_new, phi, lap_old, lap_new) = (&m.phi_old, &m.phi, &m.lap_phi, &s.divergence);
+            let phi_prev = &s.phi_prev;
             let mu = &m.viscosity;
             m.pressure
                 .data_mut()
@@ -858,8 +953,15 @@ impl Simulation {
                 .enumerate()
                 .for_each(|(n, pr)| {
                     let i = n / plane;
-                    *pr = -rho * (phi_new.data()[n] - phi.data()[n]) / dt
-                        + mu[i] * 0.5 * (lap_old.data()[n] + lap_new.data()[n]);
+                    *pr = if bdf {
+                        // p^{n+1} = -(phi^{n+1} - c_new phi^n - c_old phi^{n-1}) / h + mu lap phi^{n+1}
+                        -(phi_new.data()[n] - c_new * phi.data()[n] - c_old * phi_prev.data()[n])
+                            / h
+                            + mu[i] * lap_new.data()[n]
+                    } else {
+                        -rho * (phi_new.data()[n] - phi.data()[n]) / dt
+                            + mu[i] * 0.5 * (lap_old.data()[n] + lap_new.data()[n])
+                    };
                 });
         }
 
@@ -877,6 +979,7 @@ impl Simulation {
         std::mem::swap(&mut m.bottom_gauge, &mut s.new_bottom);
         std::mem::swap(&mut m.lid_gauge, &mut s.new_lid);
         m.history = true;
+        m.last_dt = dt;
         m.time = t1;
         m.iteration += 1;
 

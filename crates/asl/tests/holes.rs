@@ -8,7 +8,7 @@
 //! is the Couette shear on both sides, `mu U (1/x_p + 1/(H - x_p))` per unit area.
 
 use metachron_asl::{
-    AslParameters, Component, GridParameters, ImposedVelocity, Simulation, TopBoundary,
+    AslParameters, Component, GridParameters, ImposedVelocity, Simulation, TimeScheme, TopBoundary,
 };
 use std::f64::consts::PI;
 
@@ -16,6 +16,14 @@ const H: f64 = 7e-6;
 const U: f64 = 1e-4;
 
 fn plate(cells: usize, plane: usize) -> (Simulation, Vec<ImposedVelocity>) {
+    plate_with(cells, plane, TimeScheme::CrankNicolson)
+}
+
+fn plate_with(
+    cells: usize,
+    plane: usize,
+    scheme: TimeScheme,
+) -> (Simulation, Vec<ImposedVelocity>) {
     let mut p = AslParameters::paper(TopBoundary::Lid {
         velocity: [0.0, 0.0],
     });
@@ -30,6 +38,7 @@ fn plate(cells: usize, plane: usize) -> (Simulation, Vec<ImposedVelocity>) {
         length_z: 1e-6,
     };
     p.maxwell = None;
+    p.numerics.time_scheme = scheme;
     let mut sim = Simulation::new(p).unwrap();
     let imposed: Vec<ImposedVelocity> = (0..4)
         .flat_map(|j| {
@@ -68,13 +77,18 @@ fn series(x: f64, xp: f64, nu: f64, t: f64) -> f64 {
 
 #[test]
 fn started_plate_converges_at_second_order_and_holds_exactly() {
+    started_plate(TimeScheme::CrankNicolson, 5e-4);
+    started_plate(TimeScheme::Bdf2, 5e-4);
+}
+
+fn started_plate(scheme: TimeScheme, bound: f64) {
     let nu = 1e-3 / 1010.0;
     let xp = 0.25 * H;
     let t_start = 0.02 * xp * xp / nu;
     let t_end = 0.1 * xp * xp / nu;
     let mut errors = Vec::new();
     for (cells, plane) in [(10, 2), (30, 7), (90, 22)] {
-        let (mut sim, imposed) = plate(cells, plane);
+        let (mut sim, imposed) = plate_with(cells, plane, scheme);
         let g = sim.model().grid().clone();
         assert!((g.x_centre(plane) - xp).abs() < 1e-12 * H);
         // Start from the series at t0 > 0: the sudden start itself is a jump of the boundary
@@ -107,8 +121,8 @@ fn started_plate_converges_at_second_order_and_holds_exactly() {
         .windows(2)
         .map(|e| (e[0] / e[1]).ln() / 3f64.ln())
         .collect();
-    println!("started plate: max errors / U {errors:?}, orders {orders:.2?}");
-    assert!(errors[2] < 5e-4, "{errors:?}");
+    println!("started plate, {scheme:?}: max errors / U {errors:?}, orders {orders:.2?}");
+    assert!(errors[2] < bound, "{errors:?}");
     assert!(orders.iter().all(|&o| o > 1.8), "orders {orders:?}");
 }
 
@@ -193,4 +207,70 @@ fn constraint_across_the_pcl_mucus_interface_holds_with_the_viscosity_jump() {
     // of single steps oscillates: Crank-Nicolson does not damp the stiff modes at
     // nu dt / h^2 = 160).
     assert!(impulse > 0.0, "{impulse:e}");
+}
+
+/// The constraint force on a column of hole cells started in a quiescent PCL, over 20 steps at
+/// nu dt / h^2 = 160.
+fn column_forces(scheme: TimeScheme) -> Vec<f64> {
+    let mut p = AslParameters::paper(TopBoundary::Lid {
+        velocity: [0.0, 0.0],
+    });
+    p.grid = GridParameters {
+        pcl_thickness: 4e-6,
+        mucus_thickness: 0.0,
+        pcl_cells: 16,
+        mucus_cells: 0,
+        ny: 16,
+        nz: 8,
+        length_y: 4e-6,
+        length_z: 2e-6,
+    };
+    p.maxwell = None;
+    p.numerics.time_scheme = scheme;
+    let mut sim = Simulation::new(p).unwrap();
+    let g = sim.model().grid().clone();
+    let mut imposed: Vec<ImposedVelocity> = Vec::new();
+    for i in 2..10 {
+        for f in ImposedVelocity::cell(&g, [i, 5, 2], [0.0, 1e-6, 0.0]) {
+            if !imposed
+                .iter()
+                .any(|e| e.component == f.component && e.index == f.index)
+            {
+                imposed.push(f);
+            }
+        }
+    }
+    sim.model_mut().set_imposed_velocities(imposed).unwrap();
+    (0..20)
+        .map(|_| {
+            sim.step(1e-5).unwrap();
+            sim.hole_force()[1]
+        })
+        .collect()
+}
+
+#[test]
+fn bdf2_damps_the_ringing_of_the_constraint_force() {
+    // A body started impulsively feels a force that decays monotonically. Crank-Nicolson's
+    // amplification factor near -1 for the grid-scale modes makes it ring from step to step;
+    // BDF2 damps them.
+    let cn = column_forces(TimeScheme::CrankNicolson);
+    let bdf = column_forces(TimeScheme::Bdf2);
+    println!("constraint force, Crank-Nicolson {cn:?}\nconstraint force, BDF2 {bdf:?}");
+    // Step-to-step ringing: the mean second difference over the last six steps, relative.
+    let rings = |f: &[f64]| {
+        let tail = &f[f.len() - 6..];
+        tail.windows(3)
+            .map(|w| (w[2] - 2.0 * w[1] + w[0]).abs())
+            .sum::<f64>()
+            / (4.0 * tail[5])
+    };
+    let (r_cn, r_bdf) = (rings(&cn), rings(&bdf));
+    println!("ringing: Crank-Nicolson {r_cn:.2e}, BDF2 {r_bdf:.2e}");
+    assert!(r_cn > 5e-4, "Crank-Nicolson was expected to ring: {r_cn:e}");
+    assert!(r_bdf < 1e-4, "BDF2 rings: {r_bdf:e}");
+    // Both reach the same steady force (the same discrete steady problem).
+    let (a, b) = (cn[cn.len() - 1], bdf[bdf.len() - 1]);
+    assert!((a - b).abs() < 1e-3 * b, "steady forces {a:e} and {b:e}");
+    assert!(bdf.iter().all(|&f| f > 0.0));
 }

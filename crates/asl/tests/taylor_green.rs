@@ -7,7 +7,7 @@ mod common;
 
 use common::orders;
 use metachron_asl::{
-    AslParameters, BottomBoundary, GridParameters, Simulation, TopBoundary, VectorField,
+    AslParameters, BottomBoundary, GridParameters, Simulation, TimeScheme, TopBoundary, VectorField,
 };
 use std::f64::consts::PI;
 
@@ -18,6 +18,10 @@ const RHO: f64 = 1000.0;
 const T_END: f64 = 1e-4;
 
 fn run(n: usize, steps: usize) -> (VectorField, VectorField) {
+    run_with(n, steps, TimeScheme::CrankNicolson)
+}
+
+fn run_with(n: usize, steps: usize, scheme: TimeScheme) -> (VectorField, VectorField) {
     let mut p = AslParameters::paper(TopBoundary::AirShear {
         amplitude: [0.0, 0.0],
         period: 1.0,
@@ -26,6 +30,7 @@ fn run(n: usize, steps: usize) -> (VectorField, VectorField) {
     p.bottom = BottomBoundary::FreeSlip;
     p.mucus_viscosity = MU;
     p.density = RHO;
+    p.numerics.time_scheme = scheme;
     p.grid = GridParameters {
         pcl_cells: 0,
         mucus_cells: 2,
@@ -108,4 +113,25 @@ fn taylor_green_spatial_error_is_second_order() {
     for q in p {
         assert!((1.85..2.3).contains(&q), "observed spatial order {q}");
     }
+}
+
+#[test]
+fn bdf2_is_second_order_in_time_too() {
+    let n = 16;
+    let runs: Vec<_> = [10usize, 20, 40, 80]
+        .iter()
+        .map(|&s| run_with(n, s, TimeScheme::Bdf2))
+        .collect();
+    let temporal: Vec<f64> = runs
+        .windows(2)
+        .map(|w| max_diff(&w[0].0, &w[1].0) / U)
+        .collect();
+    let total: Vec<f64> = runs.iter().map(|r| max_diff(&r.0, &r.1) / U).collect();
+    let p = orders(&temporal);
+    println!("BDF2: temporal differences {temporal:?}, orders {p:?}; errors vs exact {total:?}");
+    // The backward-Euler first step adds a dt^2 local error, so the global order is 2.
+    for q in &p {
+        assert!((1.85..2.3).contains(q), "observed temporal order {q}");
+    }
+    assert!(total[3] < 1e-2, "error vs exact {:e}", total[3]);
 }
