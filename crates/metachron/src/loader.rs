@@ -273,6 +273,7 @@ impl FmuArchive {
                 log,
                 description: self.description.clone(),
                 can_serialize_state: self.can_serialize_state,
+                booleans: Vec::new(),
                 _archive: Rc::clone(self),
             }),
             Err(error) => {
@@ -495,6 +496,8 @@ pub struct FmuSlave {
     log: Arc<MessageLog>,
     description: SlaveDescription,
     can_serialize_state: bool,
+    /// `fmi2Boolean` values of the last Boolean get or set (kept for its allocation).
+    booleans: Vec<i32>,
     /// Keeps the extracted binary and resources alive as long as the instance.
     _archive: Rc<FmuArchive>,
 }
@@ -556,17 +559,32 @@ impl Slave for FmuSlave {
         self.check("fmi2GetReal", status)
     }
 
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), SlaveError> {
+        let status = self.fmu.getInteger(vrs, values);
+        self.check("fmi2GetInteger", status)
+    }
+
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), SlaveError> {
+        self.booleans.clear();
+        self.booleans.resize(values.len(), fmi2False);
+        let status = self.fmu.getBoolean(vrs, &mut self.booleans);
+        self.check("fmi2GetBoolean", status)?;
+        for (v, &b) in values.iter_mut().zip(&self.booleans) {
+            *v = b != fmi2False;
+        }
+        Ok(())
+    }
+
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), SlaveError> {
         let status = self.fmu.setInteger(vrs, values);
         self.check("fmi2SetInteger", status)
     }
 
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), SlaveError> {
-        let values: Vec<i32> = values
-            .iter()
-            .map(|&b| if b { fmi2True } else { fmi2False })
-            .collect();
-        let status = self.fmu.setBoolean(vrs, &values);
+        self.booleans.clear();
+        self.booleans
+            .extend(values.iter().map(|&b| if b { fmi2True } else { fmi2False }));
+        let status = self.fmu.setBoolean(vrs, &self.booleans);
         self.check("fmi2SetBoolean", status)
     }
 

@@ -7,6 +7,8 @@ use std::time::Duration;
 
 use serde::Serialize;
 
+use crate::coupling::Kind;
+
 /// Writes `time` and the recorded columns, one row per recorded communication point.
 ///
 /// Rows are buffered and flushed at every [`flush`](CsvRecorder::flush) (the run loop flushes
@@ -17,6 +19,8 @@ pub struct CsvRecorder {
     path: PathBuf,
     out: BufWriter<File>,
     rows: u64,
+    /// Per column after `time`: how its values are written (all Real unless set).
+    kinds: Vec<Kind>,
 }
 
 impl CsvRecorder {
@@ -34,6 +38,7 @@ impl CsvRecorder {
             path: path.to_owned(),
             out,
             rows: 0,
+            kinds: Vec::new(),
         })
     }
 
@@ -79,6 +84,7 @@ impl CsvRecorder {
             path: path.to_owned(),
             out: BufWriter::with_capacity(1 << 16, file),
             rows,
+            kinds: Vec::new(),
         })
     }
 
@@ -100,13 +106,24 @@ impl CsvRecorder {
         self.rows
     }
 
-    /// Appends a row. Values use Rust's shortest round-trip formatting, so reading them back
-    /// gives the same `f64`.
+    /// How the columns after `time` are written: Real values in shortest round-trip form,
+    /// Integer (and Enumeration) values as integers, Boolean values as 0 or 1. Columns
+    /// beyond `kinds` are Real.
+    pub fn set_kinds(&mut self, kinds: Vec<Kind>) {
+        self.kinds = kinds;
+    }
+
+    /// Appends a row. Real values use Rust's shortest round-trip formatting, so reading them
+    /// back gives the same `f64`; Integer and Boolean values (held as whole `f64`) are
+    /// written as integers.
     #[inline]
     pub fn row(&mut self, time: f64, values: &[f64]) -> io::Result<()> {
         write!(self.out, "{time:?}")?;
-        for v in values {
-            write!(self.out, ",{v:?}")?;
+        for (k, v) in values.iter().enumerate() {
+            match self.kinds.get(k) {
+                Some(Kind::Integer | Kind::Boolean) => write!(self.out, ",{}", *v as i64)?,
+                _ => write!(self.out, ",{v:?}")?,
+            }
         }
         self.out.write_all(b"\n")?;
         self.rows += 1;

@@ -244,7 +244,7 @@ pub struct ConnectionEntry {
 /// The `[output]` table after checks.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputConfig {
-    /// Recorded variables; `None` records every Real output of every instance.
+    /// Recorded variables; `None` records every output (not String) of every instance.
     pub variables: Option<Vec<QualifiedName>>,
     /// Record every n-th communication point (default: 1).
     pub every: u64,
@@ -631,10 +631,10 @@ impl Scenario {
                 let d = descriptions[q.instance];
                 match d.variable(&q.variable) {
                     Some((index, v)) if v.causality == causality => {
-                        if v.variable_type != VariableType::Real {
+                        if v.variable_type == VariableType::String {
                             return Err(value_error(
                                 key.to_owned(),
-                                "a Real variable (only Real values are exchanged)".to_owned(),
+                                "a variable that is not a String".to_owned(),
                                 format!(
                                     "{} `{}.{}`",
                                     v.variable_type, self.fmus[q.instance].name, v.name
@@ -661,6 +661,24 @@ impl Scenario {
         for (i, c) in self.connections.iter().enumerate() {
             let from = find(&format!("connection[{i}].from"), &c.from, Causality::Output)?;
             let to = find(&format!("connection[{i}].to"), &c.to, Causality::Input)?;
+            let type_of = |r: VarRef| descriptions[r.instance].variables[r.variable].variable_type;
+            if type_of(from) != type_of(to) {
+                return Err(value_error(
+                    format!("connection[{i}].to"),
+                    format!(
+                        "an input of the type of `{}.{}` ({})",
+                        self.fmus[from.instance].name,
+                        c.from.variable,
+                        type_of(from)
+                    ),
+                    format!(
+                        "{} `{}.{}`",
+                        type_of(to),
+                        self.fmus[to.instance].name,
+                        c.to.variable
+                    ),
+                ));
+            }
             if let Some(j) = connections.iter().position(|k| k.to == to) {
                 return Err(value_error(
                     format!("connection[{i}].to"),
@@ -681,7 +699,7 @@ impl Scenario {
             let mut outputs: HashMap<&str, Vec<VarRef>> = HashMap::new();
             for (i, d) in descriptions.iter().enumerate() {
                 for (j, v) in d.variables.iter().enumerate() {
-                    if v.causality == Causality::Output && v.variable_type == VariableType::Real {
+                    if v.causality == Causality::Output && v.variable_type != VariableType::String {
                         outputs.entry(v.name.as_str()).or_default().push(VarRef {
                             instance: i,
                             variable: j,
@@ -696,14 +714,23 @@ impl Scenario {
                         variable: j,
                     };
                     if v.causality != Causality::Input
-                        || v.variable_type != VariableType::Real
+                        || v.variable_type == VariableType::String
                         || connections.iter().any(|c| c.to == to)
                     {
                         continue;
                     }
+                    let same_type = |s: &VarRef| {
+                        descriptions[s.instance].variables[s.variable].variable_type
+                            == v.variable_type
+                    };
                     let sources: Vec<VarRef> = outputs
                         .get(v.name.as_str())
-                        .map(|s| s.iter().copied().filter(|s| s.instance != i).collect())
+                        .map(|s| {
+                            s.iter()
+                                .copied()
+                                .filter(|s| s.instance != i && same_type(s))
+                                .collect()
+                        })
                         .unwrap_or_default();
                     match sources.as_slice() {
                         [] => {}
@@ -828,7 +855,7 @@ impl Scenario {
                         .enumerate()
                         .filter(|(_, v)| {
                             v.causality == Causality::Output
-                                && v.variable_type == VariableType::Real
+                                && v.variable_type != VariableType::String
                         })
                         .map(move |(j, _)| VarRef {
                             instance: i,
@@ -858,10 +885,10 @@ impl Scenario {
                             &all,
                         ));
                     };
-                    if v.variable_type != VariableType::Real {
+                    if v.variable_type == VariableType::String {
                         return Err(value_error(
                             key,
-                            "a Real variable (only Real values are recorded)".to_owned(),
+                            "a variable that is not a String".to_owned(),
                             format!(
                                 "{} `{}.{}`",
                                 v.variable_type, self.fmus[q.instance].name, v.name

@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use crate::checkpoint::{self, Checkpoint, CheckpointError, FmuIdentity, ScenarioIdentity};
 use crate::coupling::{
-    Aitken, CoupledSystem, CouplingAlgorithm, CouplingError, GaussSeidel, IqnIls, Jacobi,
+    Aitken, CoupledSystem, CouplingAlgorithm, CouplingError, GaussSeidel, IqnIls, Jacobi, Kind,
     StrongCoupling,
 };
 use crate::loader::FmuArchive;
@@ -208,6 +208,18 @@ impl Simulation {
         })
     }
 
+    /// How each column of [`columns`](Self::columns) is read and written.
+    pub fn column_kinds(&self) -> Vec<Kind> {
+        self.plan
+            .recorded
+            .iter()
+            .map(|r| {
+                let t = self.archives[r.instance].description().variables[r.variable].variable_type;
+                Kind::of(t).unwrap_or(Kind::Real)
+            })
+            .collect()
+    }
+
     /// Writes the system as an SSP archive.
     pub fn write_ssp(&self, path: &Path) -> Result<(), RunError> {
         let descriptions: Vec<&SlaveDescription> =
@@ -244,6 +256,9 @@ impl Simulation {
         let started = Instant::now();
         let mut end_time = self.scenario.start_time;
         let steps_before = resume.as_ref().map_or(0, |c| c.system.counters.steps);
+        if let Some(r) = recorder.as_deref_mut() {
+            r.set_kinds(self.column_kinds());
+        }
         let result = self.run_loop(
             &mut recorder,
             progress,
@@ -543,6 +558,21 @@ fn build_algorithm(
         ),
         found: format!("`{}`", e.key),
     };
+    let strong = matches!(
+        scenario.coupling.settings,
+        CouplingSettings::Aitken(_) | CouplingSettings::IqnIls(_)
+    );
+    if strong && let Some(c) = system.discrete_input() {
+        let (instance, variable) = system.input_name(c);
+        return Err(ScenarioError::Value {
+            file: scenario.file.clone(),
+            key: "coupling.algorithm".to_owned(),
+            expected: format!(
+                "\"jacobi\" or \"gauss-seidel\" for a system with Integer or Boolean connections (strong coupling relaxes Real inputs only; `{instance}.{variable}` is one)"
+            ),
+            found: format!("`{}`", scenario.coupling.settings.name()),
+        });
+    }
     Ok(match &scenario.coupling.settings {
         CouplingSettings::Jacobi(_) => Box::new(Jacobi),
         CouplingSettings::GaussSeidel(_) => {

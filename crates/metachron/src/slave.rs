@@ -184,6 +184,17 @@ pub trait Slave {
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), SlaveError>;
     /// Reads Real values.
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), SlaveError>;
+    /// Reads Integer (and Enumeration) values. The default: unsupported (a slave without
+    /// such variables).
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), SlaveError> {
+        let _ = (vrs, values);
+        Err(SlaveError::Unsupported("fmi2GetInteger"))
+    }
+    /// Reads Boolean values. The default: unsupported (a slave without such variables).
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), SlaveError> {
+        let _ = (vrs, values);
+        Err(SlaveError::Unsupported("fmi2GetBoolean"))
+    }
     /// Sets Integer (and Enumeration) values.
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), SlaveError>;
     /// Sets Boolean values.

@@ -2,7 +2,7 @@
 //! `resources/*.fmu`) with the connections and the parameter values, for other tools (e.g.
 //! `fmpy.ssp.simulate_ssp`) to run.
 //!
-//! Each component lists its Real outputs and its connected inputs as connectors (an input
+//! Each component lists its outputs and its connected inputs (but Strings) as connectors (an input
 //! connector without a connection is not valid for every SSP importer, so unconnected inputs
 //! keep their start values and are left out). Parameter values are bound inline as an
 //! `ssv:ParameterSet` whose names are relative to the component.
@@ -109,12 +109,21 @@ fn system_structure(
                     .iter()
                     .any(|c| c.to.instance == i && c.to.variable == j);
             let output = v.causality == Causality::Output;
-            if v.variable_type != VariableType::Real || !(connected_input || output) {
+            // SSP 1.0 connectors may omit their type (then the component's applies): so do
+            // Enumerations, whose type element would need a declared ssc:Enumeration.
+            let kind = match v.variable_type {
+                VariableType::Real => "<ssc:Real/>",
+                VariableType::Integer => "<ssc:Integer/>",
+                VariableType::Boolean => "<ssc:Boolean/>",
+                VariableType::Enumeration => "",
+                VariableType::String => continue,
+            };
+            if !(connected_input || output) {
                 continue;
             }
             let _ = writeln!(
                 x,
-                r#"          <ssd:Connector name="{}" kind="{}"><ssc:Real/></ssd:Connector>"#,
+                r#"          <ssd:Connector name="{}" kind="{}">{kind}</ssd:Connector>"#,
                 escape(&v.name),
                 v.causality
             );

@@ -1,9 +1,14 @@
 //! [`CoupledSystem`]: the slaves and every buffer of the value exchange, allocated once.
 //!
-//! Real outputs live in one `outputs` vector (a contiguous range per instance), connected
-//! inputs in one `inputs` vector indexed by connection (a contiguous range per destination
-//! instance), with the value references beside them. The step loop only copies between these
-//! buffers and calls the slaves; it does not allocate.
+//! Outputs live in one `outputs` vector (a contiguous range per instance), connected inputs
+//! in one `inputs` vector indexed by connection (a contiguous range per destination instance),
+//! with the value references beside them. The step loop only copies between these buffers
+//! and calls the slaves; it does not allocate.
+//!
+//! Every type but String is exchanged and recorded: Integer and Enumeration values (`i32`)
+//! and Boolean values (0 or 1) are held as `f64`, exactly. Within each range the variables
+//! are ordered by [`Kind`], so that reading or setting a range is one `fmi2Get*` /
+//! `fmi2Set*` call per type present (one `fmi2GetReal` for an FMU with Real outputs only).
 
 use std::fmt;
 use std::ops::Range;
@@ -66,6 +71,104 @@ impl Stopwatch {
     }
 }
 
+/// How a variable's values are read and set: by `fmi2*Real`, `fmi2*Integer` (Integer and
+/// Enumeration) or `fmi2*Boolean`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Kind {
+    /// `fmi2Real`.
+    Real,
+    /// `fmi2Integer`: Integer and Enumeration variables.
+    Integer,
+    /// `fmi2Boolean`.
+    Boolean,
+}
+
+impl Kind {
+    /// The kind of a variable type; `None` for String (not exchanged).
+    pub fn of(t: VariableType) -> Option<Kind> {
+        match t {
+            VariableType::Real => Some(Kind::Real),
+            VariableType::Integer | VariableType::Enumeration => Some(Kind::Integer),
+            VariableType::Boolean => Some(Kind::Boolean),
+            VariableType::String => None,
+        }
+    }
+}
+
+/// Scratch buffers for the Integer and Boolean calls (grown once, then reused).
+#[derive(Debug, Default)]
+struct Scratch {
+    integers: Vec<i32>,
+    booleans: Vec<bool>,
+}
+
+/// Reads `vrs` of `slave` into `values`, one call per run of equal [`Kind`].
+fn read_values(
+    slave: &mut dyn Slave,
+    vrs: &[u32],
+    kinds: &[Kind],
+    values: &mut [f64],
+    scratch: &mut Scratch,
+) -> Result<(), SlaveError> {
+    let mut start = 0;
+    while start < vrs.len() {
+        let kind = kinds[start];
+        let end = start + kinds[start..].iter().take_while(|&&k| k == kind).count();
+        let (vrs, values) = (&vrs[start..end], &mut values[start..end]);
+        match kind {
+            Kind::Real => slave.get_real(vrs, values)?,
+            Kind::Integer => {
+                scratch.integers.resize(vrs.len(), 0);
+                slave.get_integer(vrs, &mut scratch.integers)?;
+                for (v, &i) in values.iter_mut().zip(&scratch.integers) {
+                    *v = f64::from(i);
+                }
+            }
+            Kind::Boolean => {
+                scratch.booleans.resize(vrs.len(), false);
+                slave.get_boolean(vrs, &mut scratch.booleans)?;
+                for (v, &b) in values.iter_mut().zip(&scratch.booleans) {
+                    *v = if b { 1.0 } else { 0.0 };
+                }
+            }
+        }
+        start = end;
+    }
+    Ok(())
+}
+
+/// Sets `vrs` of `slave` to `values`, one call per run of equal [`Kind`] (Integer values are
+/// whole numbers in `i32` range, Boolean ones 0 or 1: they come from outputs of that type).
+fn write_values(
+    slave: &mut dyn Slave,
+    vrs: &[u32],
+    kinds: &[Kind],
+    values: &[f64],
+    scratch: &mut Scratch,
+) -> Result<(), SlaveError> {
+    let mut start = 0;
+    while start < vrs.len() {
+        let kind = kinds[start];
+        let end = start + kinds[start..].iter().take_while(|&&k| k == kind).count();
+        let (vrs, values) = (&vrs[start..end], &values[start..end]);
+        match kind {
+            Kind::Real => slave.set_real(vrs, values)?,
+            Kind::Integer => {
+                scratch.integers.clear();
+                scratch.integers.extend(values.iter().map(|&v| v as i32));
+                slave.set_integer(vrs, &scratch.integers)?;
+            }
+            Kind::Boolean => {
+                scratch.booleans.clear();
+                scratch.booleans.extend(values.iter().map(|&v| v != 0.0));
+                slave.set_boolean(vrs, &scratch.booleans)?;
+            }
+        }
+        start = end;
+    }
+    Ok(())
+}
+
 /// How [`CoupledSystem::advance`] sets the inputs of the instance before stepping it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Inputs {
@@ -95,14 +198,16 @@ pub struct SystemState {
 pub struct CoupledSystem {
     names: Vec<String>,
     slaves: Vec<Box<dyn Slave>>,
-    /// Real outputs of all instances, `out_range[i]` for instance `i`.
+    /// Outputs of all instances, `out_range[i]` for instance `i`, ordered by kind within it.
     out_vrs: Vec<u32>,
+    out_kind: Vec<Kind>,
     out_var: Vec<usize>,
     outputs: Vec<f64>,
     out_range: Vec<Range<usize>>,
     /// Connections sorted by destination instance; `inputs[c]` is the value of connection `c`.
     conn_src: Vec<usize>,
     conn_vr: Vec<u32>,
+    conn_kind: Vec<Kind>,
     conn_to: Vec<VarRef>,
     inputs: Vec<f64>,
     /// Per instance: the connections set early (sources already read in exchange order) and
@@ -115,6 +220,7 @@ pub struct CoupledSystem {
     /// Recorded variables: output slots or extra reads.
     record_src: Vec<RecordSource>,
     extra_vrs: Vec<u32>,
+    extra_kind: Vec<Kind>,
     extra_values: Vec<f64>,
     extra_range: Vec<Range<usize>>,
     record_values: Vec<f64>,
@@ -122,6 +228,7 @@ pub struct CoupledSystem {
     saved_outputs: Vec<f64>,
     saved_inputs: Vec<f64>,
     no_rollback: bool,
+    scratch: Scratch,
     clock: Stopwatch,
     counters: Counters,
     warnings: Vec<String>,
@@ -155,26 +262,39 @@ impl CoupledSystem {
         let n = slaves.len();
         assert_eq!(n, plan.instances.len(), "one slave per planned instance");
         let mut out_vrs = Vec::new();
+        let mut out_kind = Vec::new();
         let mut out_var = Vec::new();
         let mut out_range = Vec::with_capacity(n);
         let mut slot_of = std::collections::HashMap::new();
         for (i, s) in slaves.iter().enumerate() {
             let start = out_vrs.len();
-            for (j, v) in s.description().variables.iter().enumerate() {
-                if v.causality == Causality::Output && v.variable_type == VariableType::Real {
-                    slot_of.insert(
-                        VarRef {
-                            instance: i,
-                            variable: j,
-                        },
-                        out_vrs.len(),
-                    );
-                    out_vrs.push(v.value_reference);
-                    out_var.push(j);
-                }
+            let mut outputs: Vec<(Kind, usize, u32)> = s
+                .description()
+                .variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == Causality::Output)
+                .filter_map(|(j, v)| Some((Kind::of(v.variable_type)?, j, v.value_reference)))
+                .collect();
+            outputs.sort_by_key(|&(kind, j, _)| (kind, j));
+            for (kind, j, vr) in outputs {
+                slot_of.insert(
+                    VarRef {
+                        instance: i,
+                        variable: j,
+                    },
+                    out_vrs.len(),
+                );
+                out_vrs.push(vr);
+                out_kind.push(kind);
+                out_var.push(j);
             }
             out_range.push(start..out_vrs.len());
         }
+        let kind_of = |r: &VarRef| {
+            Kind::of(slaves[r.instance].description().variables[r.variable].variable_type)
+                .unwrap_or(Kind::Real)
+        };
 
         // Feedthrough graph between instances: i -> k when an output of i feeds an input of k
         // on which some output of k depends directly.
@@ -204,7 +324,7 @@ impl CoupledSystem {
         let mut conns: Vec<&crate::scenario::Connection> = plan.connections.iter().collect();
         let late =
             |c: &crate::scenario::Connection| position[c.from.instance] >= position[c.to.instance];
-        conns.sort_by_key(|c| (c.to.instance, late(c)));
+        conns.sort_by_key(|c| (c.to.instance, late(c), kind_of(&c.to)));
         let mut in_early = Vec::with_capacity(n);
         let mut in_late = Vec::with_capacity(n);
         for i in 0..n {
@@ -219,19 +339,27 @@ impl CoupledSystem {
             .iter()
             .map(|c| slaves[c.to.instance].description().variables[c.to.variable].value_reference)
             .collect();
+        let conn_kind: Vec<Kind> = conns.iter().map(|c| kind_of(&c.to)).collect();
         let conn_to: Vec<VarRef> = conns.iter().map(|c| c.to).collect();
 
         let mut record_src = Vec::with_capacity(plan.recorded.len());
         let mut extra_vrs = Vec::new();
         let mut extra_range = Vec::with_capacity(n);
         let mut extra_index = std::collections::HashMap::new();
+        let mut extra_kind = Vec::new();
         for (i, slave) in slaves.iter().enumerate() {
             let start = extra_vrs.len();
+            let mut extras: Vec<&VarRef> = Vec::new();
             for r in plan.recorded.iter().filter(|r| r.instance == i) {
-                if !slot_of.contains_key(r) && !extra_index.contains_key(r) {
-                    extra_index.insert(*r, extra_vrs.len());
-                    extra_vrs.push(slave.description().variables[r.variable].value_reference);
+                if !slot_of.contains_key(r) && !extras.contains(&r) {
+                    extras.push(r);
                 }
+            }
+            extras.sort_by_key(|r| (kind_of(r), r.variable));
+            for r in extras {
+                extra_index.insert(*r, extra_vrs.len());
+                extra_vrs.push(slave.description().variables[r.variable].value_reference);
+                extra_kind.push(kind_of(r));
             }
             extra_range.push(start..extra_vrs.len());
         }
@@ -250,11 +378,13 @@ impl CoupledSystem {
             saved_inputs: inputs.clone(),
             slaves,
             out_vrs,
+            out_kind,
             out_var,
             outputs,
             out_range,
             conn_src,
             conn_vr,
+            conn_kind,
             conn_to,
             inputs,
             in_early,
@@ -266,8 +396,10 @@ impl CoupledSystem {
             record_values: vec![0.0; record_src.len()],
             record_src,
             extra_vrs,
+            extra_kind,
             extra_range,
             no_rollback: true,
+            scratch: Scratch::default(),
             clock: Stopwatch::new(n),
             counters: Counters::default(),
             warnings,
@@ -312,6 +444,12 @@ impl CoupledSystem {
     /// Wall-time accounting so far.
     pub fn stopwatch(&self) -> &Stopwatch {
         &self.clock
+    }
+
+    /// The first connection of Integer or Boolean values, if any (strong coupling, which
+    /// relaxes its iterates, couples Real inputs only).
+    pub fn discrete_input(&self) -> Option<usize> {
+        self.conn_kind.iter().position(|&k| k != Kind::Real)
     }
 
     /// The connected input values, one per connection.
@@ -412,10 +550,14 @@ impl CoupledSystem {
         if range.is_empty() {
             return Ok(());
         }
-        let (vrs, values) = (&self.conn_vr[range.clone()], &self.inputs[range]);
-        self.slaves[i]
-            .set_real(vrs, values)
-            .map_err(|e| self.slave_error(time, i, e))
+        write_values(
+            self.slaves[i].as_mut(),
+            &self.conn_vr[range.clone()],
+            &self.conn_kind[range.clone()],
+            &self.inputs[range],
+            &mut self.scratch,
+        )
+        .map_err(|e| self.slave_error(time, i, e))
     }
 
     #[inline]
@@ -424,11 +566,13 @@ impl CoupledSystem {
         if range.is_empty() {
             return Ok(());
         }
-        let (vrs, values) = (
+        if let Err(e) = read_values(
+            self.slaves[i].as_mut(),
             &self.out_vrs[range.clone()],
+            &self.out_kind[range.clone()],
             &mut self.outputs[range.clone()],
-        );
-        if let Err(e) = self.slaves[i].get_real(vrs, values) {
+            &mut self.scratch,
+        ) {
             return Err(self.slave_error(time, i, e));
         }
         if let Some(k) = self.outputs[range.clone()]
@@ -582,11 +726,13 @@ impl CoupledSystem {
                 continue;
             }
             self.clock.lap(master);
-            let (vrs, values) = (
+            if let Err(e) = read_values(
+                self.slaves[i].as_mut(),
                 &self.extra_vrs[range.clone()],
+                &self.extra_kind[range.clone()],
                 &mut self.extra_values[range],
-            );
-            if let Err(e) = self.slaves[i].get_real(vrs, values) {
+                &mut self.scratch,
+            ) {
                 return Err(self.slave_error(t, i, e));
             }
             self.clock.lap(i);
