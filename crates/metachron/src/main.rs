@@ -58,6 +58,49 @@ enum Command {
         #[arg(long)]
         cilium: Option<String>,
     },
+    /// Analyses the synchrony of the cilia of a run (docs/phase.md): order parameters, the
+    /// metachronal wave, flux and power per cycle into DIR/summary.json (key `analysis`),
+    /// DIR/kymograph.png and DIR/snapshot.png. `run` does it by itself when the results hold
+    /// several cilia.
+    Analyze {
+        /// The output folder of the run (with its results.csv).
+        out: PathBuf,
+    },
+}
+
+/// Runs the analysis of `out/results.csv` into `out` and prints its headline figures.
+fn analyze(out: &std::path::Path) -> Result<(), metachron_analysis::AnalysisError> {
+    let a = metachron_analysis::write_outputs(&out.join("results.csv"), out)?;
+    let wave = match (a.wave.wavelength_spacings, a.wave.wavelength) {
+        (Some(s), Some(l)) => format!(
+            "wavelength {s:.2} spacings ({:.2} um), {:?}",
+            l * 1e6,
+            a.wave.direction
+        ),
+        _ => format!("{:?}", a.wave.direction),
+    };
+    eprintln!(
+        "metachron: analysis of {} cilia over {:.1} cycles: Kuramoto {:.3}, phase locking {} \
+         (random: {}), {wave}; synchronised after {}; written to {}",
+        a.cilia,
+        a.cycles,
+        a.kuramoto,
+        a.phase_locking
+            .map_or("-".to_owned(), |l| format!("{l:.3}")),
+        a.phase_locking_random
+            .map_or("-".to_owned(), |l| format!("{l:.3}")),
+        a.cycles_to_synchronise
+            .map_or("never".to_owned(), |c| format!("{c:.1} cycles")),
+        out.display()
+    );
+    Ok(())
+}
+
+/// Whether a results file holds the centrelines of several cilia.
+fn several_cilia(results: &std::path::Path) -> bool {
+    metachron_plot::read_results(results)
+        .map(|(header, _)| metachron_plot::cilia_in(&header).len() > 1)
+        .unwrap_or(false)
 }
 
 fn plot(results: &std::path::Path, out: &std::path::Path, cilium: Option<String>) -> ExitCode {
@@ -103,6 +146,13 @@ fn main() -> ExitCode {
             out,
             cilium,
         } => plot(&results, &out, cilium),
+        Command::Analyze { out } => match analyze(&out) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("metachron: error: {e}");
+                ExitCode::FAILURE
+            }
+        },
         Command::Resume {
             out,
             quiet,
@@ -155,6 +205,12 @@ fn report(
                 summary.master_seconds_per_step * 1e6,
                 out.display()
             );
+            if summary.completed
+                && several_cilia(&out.join("results.csv"))
+                && let Err(e) = analyze(out)
+            {
+                eprintln!("metachron: no analysis: {e}");
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {
