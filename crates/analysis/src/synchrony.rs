@@ -143,8 +143,12 @@ pub struct Wave {
     pub direction: Direction,
 }
 
+/// A neighbour phase difference below this counts as beating in phase: a wavelength of
+/// more than 1000 spacings \[rad\].
+pub const IN_PHASE: f64 = TAU / 1000.0;
+
 /// The wave of `phases` on `bases` from the neighbour pairs. A phase difference below
-/// `1e-9` rad counts as none.
+/// [`IN_PHASE`] counts as none.
 pub fn wave(phases: &[f64], bases: &[[f64; 3]], pairs: &[Pair]) -> Wave {
     wave_from_sums(
         |axis| pair_sum(phases, pairs, axis),
@@ -164,7 +168,7 @@ pub(crate) fn wave_from_sums(
     let (dy, dz) = (diff(Axis::Y), diff(Axis::Z));
     let (sy, sz) = (spacing(Axis::Y), spacing(Axis::Z));
     let k = |d: Option<f64>, s: Option<f64>| match (d, s) {
-        (Some(d), Some(s)) if d.abs() > 1e-9 => -d / s,
+        (Some(d), Some(s)) if d.abs() >= IN_PHASE => -d / s,
         _ => 0.0,
     };
     let kappa = [k(dy, sy), k(dz, sz)];

@@ -70,6 +70,15 @@ fn rows_along_and_across_the_stroke() {
     let pairs = neighbour_pairs(&bases);
     let p = vec![0.7; 8];
     assert_eq!(wave(&p, &bases, &pairs).direction, Direction::Synchronous);
+    // neighbours within 2π/1000 of each other beat in phase (no wave of 1000 spacings and
+    // more); at 2π/900 there is one
+    for (delta, direction) in [
+        (TAU / 1001.0, Direction::Synchronous),
+        (TAU / 900.0, Direction::Antiplectic),
+    ] {
+        let p: Vec<f64> = (0..8).map(|i| i as f64 * delta).collect();
+        assert_eq!(wave(&p, &bases, &pairs).direction, direction, "{delta}");
+    }
     assert!((kuramoto(&p) - 1.0).abs() < 1e-15);
     assert!((phase_locking(&p, &pairs).unwrap() - 1.0).abs() < 1e-15);
     // a wave of one wavelength over the row: Kuramoto 0, phase locking 1
