@@ -569,14 +569,14 @@ impl Scenario {
 
     /// Number of communication steps and the grid `t_n = start_time + n * step`; the last
     /// step is shortened to end at `stop_time` unless the span is a whole number of steps
-    /// (to a relative 1e-9).
+    /// (to a relative 1e-9). A step longer than the span is one step, to `stop_time`.
     pub fn communication_points(&self) -> u64 {
         let n = (self.stop_time - self.start_time) / self.step;
         let rounded = n.round();
-        if (n - rounded).abs() <= 1e-9 * rounded.max(1.0) {
+        if rounded >= 1.0 && (n - rounded).abs() <= 1e-9 * rounded {
             rounded as u64
         } else {
-            n.ceil() as u64
+            n.ceil().max(1.0) as u64
         }
     }
 
