@@ -214,9 +214,17 @@ impl Checkpoint {
 
     /// Reads and checks a checkpoint file.
     pub fn read(path: &Path) -> Result<Self, CheckpointError> {
-        let bytes = std::fs::read(path).map_err(|source| CheckpointError::Io {
-            path: path.to_owned(),
-            source,
+        let bytes = std::fs::read(path).map_err(|source| {
+            if source.kind() == io::ErrorKind::NotFound {
+                CheckpointError::Missing {
+                    path: path.to_owned(),
+                }
+            } else {
+                CheckpointError::Io {
+                    path: path.to_owned(),
+                    source,
+                }
+            }
         })?;
         let corrupt = |message: String| CheckpointError::Corrupt {
             path: path.to_owned(),
@@ -305,6 +313,15 @@ pub enum CheckpointError {
         path: PathBuf,
         /// The cause.
         source: io::Error,
+    },
+    /// There is no checkpoint.
+    #[error(
+        "{}: no checkpoint: the run was not started with --checkpoint-every, wrote none yet, or completed (its checkpoint is removed then)",
+        path.display()
+    )]
+    Missing {
+        /// The file looked for.
+        path: PathBuf,
     },
     /// The file is not a checkpoint this metachron can read.
     #[error("{}: {message}", path.display())]

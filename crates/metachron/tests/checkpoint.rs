@@ -261,6 +261,27 @@ fn a_checkpoint_of_another_scenario_or_fmu_build_is_refused() {
     let message = refusal(&out);
     assert!(message.contains("not a metachron checkpoint"), "{message}");
 
+    std::fs::write(&file, &good).unwrap();
+
+    // results.csv shorter than when the checkpoint was written.
+    let csv = out.join("results.csv");
+    let rows = std::fs::read(&csv).unwrap();
+    let c = Checkpoint::read(&file).unwrap();
+    std::fs::write(&csv, &rows[..c.results_bytes as usize - 1]).unwrap();
+    let message = refusal(&out);
+    assert!(
+        message.contains("results.csv") && message.contains("fewer than the"),
+        "{message}"
+    );
+    std::fs::write(&csv, &rows).unwrap();
+
+    // No checkpoint at all.
+    let message = refusal(dir.path());
+    assert!(
+        message.contains("no checkpoint") && message.contains("--checkpoint-every"),
+        "{message}"
+    );
+
     // With everything as it was, the run resumes and completes, as an uninterrupted one
     // (Aitken's strong coupling).
     std::fs::write(&file, &good).unwrap();
