@@ -33,14 +33,14 @@
 //! * external (fluid) forces given on the centreline stations are shared equally by the nine
 //!   membrane nodes of the station.
 
-use crate::config::{AxonemeConfig, DyneinForcing};
+use crate::config::{AxonemeConfig, DyneinForcing, StrokeForcing};
 use crate::element::Anchor;
 use crate::element::dynein::DyneinPair;
 use crate::error::{AxonemeError, Result};
 use crate::section::BeamSection;
 use crate::solver::{Bdf2, NewtonParameters, SolveReport};
 use crate::spline::CubicSpline;
-use crate::structure::{NodalLoad, Parent, Structure};
+use crate::structure::{NodalLoad, Parent, StrokeDrive, Structure};
 use crate::units;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -429,10 +429,15 @@ impl Axoneme {
                 },
             )?);
         }
+        let stroke = match &forcing.stroke {
+            Some(st) => Some(self.stroke_drive(st, &knots)?),
+            None => None,
+        };
         for (p, w) in self.wave_phases.iter_mut().zip(&forcing.waves) {
             *p = w.phase;
         }
         let offset = self.phase_offset;
+        self.structure.stroke = stroke;
         let s = &mut self.structure;
         s.drive_frequency = forcing.angular_frequency * units::TIME;
         let stations: Vec<(usize, f64)> = s
@@ -447,6 +452,67 @@ impl Axoneme {
             drive.phase = w.phase + offset;
         }
         Ok(())
+    }
+
+    /// The stroke forcing at the dynein stations: its profiles (on the beam nodes at `knots`,
+    /// m) splined to every station's arc length, in internal units.
+    fn stroke_drive(&self, st: &StrokeForcing, knots: &[f64]) -> Result<StrokeDrive> {
+        if st.cosine.len() != st.sine.len() {
+            return Err(AxonemeError::LengthMismatch {
+                name: "stroke sine harmonics",
+                expected: st.cosine.len(),
+                actual: st.sine.len(),
+            });
+        }
+        let n = knots.len();
+        let mut profiles = vec![&st.mean];
+        for (c, s) in st.cosine.iter().zip(&st.sine) {
+            profiles.push(c);
+            profiles.push(s);
+        }
+        let mut splines = Vec::with_capacity(profiles.len());
+        for p in profiles {
+            if p.len() != n {
+                return Err(AxonemeError::LengthMismatch {
+                    name: "stroke profile",
+                    expected: n,
+                    actual: p.len(),
+                });
+            }
+            if let Some(v) = p.iter().find(|v| !v.is_finite()) {
+                return Err(AxonemeError::InvalidParameter {
+                    name: "stroke profile",
+                    value: *v,
+                    reason: "must be finite",
+                });
+            }
+            splines.push(
+                CubicSpline::natural(knots, p).ok_or(AxonemeError::InvalidParameter {
+                    name: "stroke profile",
+                    value: n as f64,
+                    reason: "needs at least two values",
+                })?,
+            );
+        }
+        let width = splines.len();
+        let coefficients = self
+            .structure
+            .dyneins()
+            .iter()
+            .flat_map(|d| {
+                let sarc = d.arc_length * units::LENGTH;
+                splines
+                    .iter()
+                    .map(move |sp| sp.eval(sarc) / units::FORCE_PER_LENGTH)
+            })
+            .collect();
+        Ok(StrokeDrive {
+            activity: st.activity,
+            width,
+            coefficients,
+            phase: self.phase_offset,
+            scale: 1.0,
+        })
     }
 
     /// The cilium's phase offset φ added to all nine waves (rad).
@@ -468,6 +534,9 @@ impl Axoneme {
         let pairs: Vec<usize> = s.dyneins().iter().map(|d| d.pair).collect();
         for (pair, drive) in pairs.into_iter().zip(s.drive.iter_mut()) {
             drive.phase = self.wave_phases[pair] + phase;
+        }
+        if let Some(st) = &mut s.stroke {
+            st.phase = phase;
         }
         Ok(())
     }
@@ -537,7 +606,45 @@ impl Axoneme {
         let (alpha, beta) =
             self.dynein_work_terms(previous, time, step, crate::phase::mean_cos_sin)?;
         let (sp, cp) = self.phase_offset.sin_cos();
-        Ok(alpha * cp - beta * sp)
+        let (stroke, _, _) = self.stroke_work_terms(previous, time, step, self.phase_offset)?;
+        Ok(alpha * cp - beta * sp + stroke)
+    }
+
+    /// The stroke forcing's share of the work over the step from `time` by `step` (s) at the
+    /// cilium phase `phase`: `Σ_stations Δδ ℓ (∫₀¹ F dξ, ∫₀¹ F ξ dξ, -∫₀¹ (∂F/∂τ) ξ dξ)` (J,
+    /// J, J/rad), `ℓ` the tributary length ([`crate::stroke::step_integrals`]); zeros without
+    /// a stroke forcing.
+    fn stroke_work_terms(
+        &self,
+        previous: &[f64],
+        time: f64,
+        step: f64,
+        phase: f64,
+    ) -> Result<(f64, f64, f64)> {
+        let s = &self.structure;
+        let Some(st) = &s.stroke else {
+            return Ok((0.0, 0.0, 0.0));
+        };
+        let now = self.dynein_slidings();
+        if previous.len() != now.len() {
+            return Err(AxonemeError::LengthMismatch {
+                name: "previous dynein slidings",
+                expected: now.len(),
+                actual: previous.len(),
+            });
+        }
+        let omega = s.drive_frequency / units::TIME;
+        let (tau0, b) = (omega * time - phase, omega * step);
+        let (mut w0, mut w1, mut dw) = (0.0, 0.0, 0.0);
+        for (m, (d, (d1, d0))) in s.dyneins().iter().zip(now.iter().zip(previous)).enumerate() {
+            let (i0, i1, i2) =
+                crate::stroke::step_integrals(st.activity, d.pair, st.station(m), tau0, b);
+            let w = units::FORCE_PER_LENGTH * d.tributary_length * units::LENGTH * (d1 - d0);
+            w0 += w * i0;
+            w1 += w * i1;
+            dw -= w * i2;
+        }
+        Ok((w0, w1, dw))
     }
 
     /// The paper's dynein work `W(φ)` (J) and `W'(φ)` (J/rad) of Section 5, with its weight ξ
@@ -556,7 +663,8 @@ impl Axoneme {
         let (alpha, beta) =
             self.dynein_work_terms(previous, time, step, crate::phase::weighted_cos_sin)?;
         let (sp, cp) = phase.sin_cos();
-        Ok((alpha * cp - beta * sp, -alpha * sp - beta * cp))
+        let (_, w, dw) = self.stroke_work_terms(previous, time, step, phase)?;
+        Ok((alpha * cp - beta * sp + w, -alpha * sp - beta * cp + dw))
     }
 
     /// Apply Section 5's update to the cilium phase after a step from `time` by `step` whose

@@ -238,14 +238,49 @@ pub struct DyneinWave {
     pub phase: f64,
 }
 
-/// Dynein forcing of all nine doublet pairs (Section 3.4).
+/// How the stroke forcing spreads its bend force over the nine pairs ([`crate::stroke`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PairActivity {
+    /// `F^(m) = w_m f`: half the motors push doublet m+1 towards the base, which dyneins do
+    /// not do.
+    Signed,
+    /// The motors only push doublet m+1 towards the tip: the pairs on the side that `f`
+    /// selects carry `2 w_m f`, the others none, and pair 4 cancels the out-of-plane moment.
+    Switching,
+}
+
+/// The stroke forcing ([`crate::stroke`]): a bend force with a time mean and harmonics
+/// 1 to H of the beat phase `τ = ωt - φ`,
+/// `f(s, τ) = c₀(s) + Σₙ [cₙ(s) cos nτ + sₙ(s) sin nτ]`, spread over the pairs by `activity`.
+/// Each profile is given at the n_B + 1 beam nodes, base first (N/m, force per unit length),
+/// a natural cubic spline between them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StrokeForcing {
+    /// How the pairs carry `f`.
+    pub activity: PairActivity,
+    /// The time mean `c₀(s)` (N/m).
+    pub mean: Vec<f64>,
+    /// `cₙ(s)` of harmonics n = 1..H (N/m).
+    pub cosine: Vec<Vec<f64>>,
+    /// `sₙ(s)` of harmonics n = 1..H (N/m), as many as `cosine`.
+    pub sine: Vec<Vec<f64>>,
+}
+
+/// Dynein forcing of all nine doublet pairs (Section 3.4): the paper's eq. 12 (`waves`) plus,
+/// where given, the stroke forcing (`stroke`, which the paper does not have). Without
+/// `stroke` the forcing is eq. 12 exactly as the paper writes it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DyneinForcing {
     /// Beat angular frequency ω (rad/s).
     pub angular_frequency: f64,
-    /// The nine waves, pair m = A of doublet m to B of doublet m+1 (mod 9).
+    /// The nine waves of eq. 12, pair m = A of doublet m to B of doublet m+1 (mod 9).
     pub waves: Vec<DyneinWave>,
+    /// The stroke forcing, added to eq. 12 (none: eq. 12 alone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stroke: Option<StrokeForcing>,
 }
 
 impl DyneinForcing {
@@ -260,6 +295,7 @@ impl DyneinForcing {
                     phase: 0.0,
                 })
                 .collect(),
+            stroke: None,
         }
     }
 }

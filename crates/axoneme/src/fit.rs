@@ -26,7 +26,7 @@
 //! forward and backward perturbations both fail holds its unknown for that iteration.
 
 use crate::axoneme::{Axoneme, CentrelineLoad};
-use crate::config::{AxonemeConfig, DyneinForcing, DyneinWave};
+use crate::config::{AxonemeConfig, DyneinForcing, DyneinWave, PairActivity, StrokeForcing};
 use crate::error::{AxonemeError, Result};
 use crate::observed::ObservedBeat;
 use crate::solver::{Bdf2, NewtonParameters};
@@ -64,6 +64,7 @@ pub fn in_plane_wave(profile: &[f64], wavenumber: f64, omega: f64) -> DyneinForc
                 phase: 0.0,
             })
             .collect(),
+        stroke: None,
     }
 }
 
@@ -290,6 +291,260 @@ impl BeatParameters {
     }
 }
 
+/// A parameterisation of the dynein forcing that [`fit`] can fit.
+pub trait FitParameters: Clone + Send + Sync {
+    /// The forcing on the `nodes` = n_B + 1 beam nodes of a cilium of `length` (m), at
+    /// angular frequency `omega` (rad/s).
+    fn forcing(&self, nodes: usize, length: f64, omega: f64) -> Result<DyneinForcing>;
+    /// The phase origin ψ of the observation, `φ_obs = ωt + ψ` (rad).
+    fn phase_shift(&self) -> f64;
+    /// Whether ψ is fitted: then it is the last of the unknowns.
+    fn fits_phase_shift(&self) -> bool;
+    /// The scaled unknowns of the fit.
+    fn to_unknowns(&self, length: f64) -> Vec<f64>;
+    /// The parameters of unknowns `u` laid out like those of `self`.
+    fn with_unknowns(&self, u: &[f64], length: f64) -> Self;
+}
+
+impl FitParameters for BeatParameters {
+    fn forcing(&self, nodes: usize, length: f64, omega: f64) -> Result<DyneinForcing> {
+        BeatParameters::forcing(self, nodes, length, omega)
+    }
+    fn phase_shift(&self) -> f64 {
+        self.phase_shift
+    }
+    fn fits_phase_shift(&self) -> bool {
+        true
+    }
+    fn to_unknowns(&self, length: f64) -> Vec<f64> {
+        BeatParameters::to_unknowns(self, length)
+    }
+    fn with_unknowns(&self, u: &[f64], length: f64) -> Self {
+        BeatParameters::with_unknowns(self, u, length)
+    }
+}
+
+/// The stroke forcing's parameters ([`crate::stroke`], eq. 12 off): the time mean and
+/// harmonics 1..H of the bend force `f(s, τ)`, each profile a natural cubic spline through
+/// `K` equally spaced knots from the base to the tip. The observation's phase origin ψ is
+/// held: with every harmonic free, a shift of the forcing's time origin is a change of the
+/// harmonics' coefficients, so ψ is not identifiable beside them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StrokeParameters {
+    /// How the pairs carry the bend force.
+    pub activity: PairActivity,
+    /// Harmonics H.
+    pub harmonics: usize,
+    /// Knot values (N/m), profile by profile in the order `c₀, c₁, s₁, c₂, s₂, ...`, `K`
+    /// knots each, base first.
+    pub values: Vec<f64>,
+    /// Phase origin of the observation ψ (rad), held.
+    pub phase_shift: f64,
+}
+
+impl StrokeParameters {
+    /// Knots per profile K.
+    pub fn knots(&self) -> usize {
+        self.values.len() / (1 + 2 * self.harmonics)
+    }
+
+    /// Profile `i` (`0`: mean, `2n - 1`: cₙ, `2n`: sₙ) at the knots.
+    pub fn profile(&self, i: usize) -> &[f64] {
+        let k = self.knots();
+        &self.values[i * k..(i + 1) * k]
+    }
+
+    /// The largest bend force `|f|` over the knots and `samples` phases of a beat (N/m).
+    pub fn peak_bend(&self, samples: usize) -> f64 {
+        let k = self.knots();
+        let mut peak: f64 = 0.0;
+        for l in 0..samples {
+            let tau = 2.0 * PI * l as f64 / samples as f64;
+            for j in 0..k {
+                let c: Vec<f64> = (0..1 + 2 * self.harmonics)
+                    .map(|i| self.profile(i)[j])
+                    .collect();
+                peak = peak.max(crate::stroke::bend(&c, tau).abs());
+            }
+        }
+        peak
+    }
+}
+
+impl FitParameters for StrokeParameters {
+    fn forcing(&self, nodes: usize, length: f64, omega: f64) -> Result<DyneinForcing> {
+        let k = self.knots();
+        if k < 2 || self.values.len() != k * (1 + 2 * self.harmonics) {
+            return Err(AxonemeError::InvalidParameter {
+                name: "stroke knot values",
+                value: self.values.len() as f64,
+                reason: "need (1 + 2 harmonics) profiles of at least 2 knots each",
+            });
+        }
+        let knots: Vec<f64> = (0..k).map(|i| length * i as f64 / (k - 1) as f64).collect();
+        let at_nodes = |i: usize| -> Result<Vec<f64>> {
+            let sp = CubicSpline::natural(&knots, self.profile(i)).ok_or(
+                AxonemeError::InvalidParameter {
+                    name: "stroke knot values",
+                    value: k as f64,
+                    reason: "need finite knot values",
+                },
+            )?;
+            Ok((0..nodes)
+                .map(|j| sp.eval(length * j as f64 / (nodes - 1) as f64))
+                .collect())
+        };
+        let mut forcing = DyneinForcing::off(nodes);
+        forcing.angular_frequency = omega;
+        forcing.stroke = Some(StrokeForcing {
+            activity: self.activity,
+            mean: at_nodes(0)?,
+            cosine: (1..=self.harmonics)
+                .map(|n| at_nodes(2 * n - 1))
+                .collect::<Result<_>>()?,
+            sine: (1..=self.harmonics)
+                .map(|n| at_nodes(2 * n))
+                .collect::<Result<_>>()?,
+        });
+        Ok(forcing)
+    }
+    fn phase_shift(&self) -> f64 {
+        self.phase_shift
+    }
+    fn fits_phase_shift(&self) -> bool {
+        false
+    }
+    fn to_unknowns(&self, _length: f64) -> Vec<f64> {
+        self.values.iter().map(|v| v / FORCE_SCALE).collect()
+    }
+    fn with_unknowns(&self, u: &[f64], _length: f64) -> Self {
+        StrokeParameters {
+            values: u.iter().map(|v| v * FORCE_SCALE).collect(),
+            ..self.clone()
+        }
+    }
+}
+
+/// Tangent angle per bend force (rad per N/m) of the sliding-filament regime, `θ ≈ M/K`
+/// (docs/axoneme.md): measured on the static equilibrium of `setup`'s structure under a
+/// uniform signed bend force `f` (N/m), as the mean tangent angle of the centreline segments
+/// between a quarter and three quarters of the length, divided by `f`.
+pub fn bend_gain(setup: &CycleSetup, f: f64) -> Result<f64> {
+    setup.validate()?;
+    let nodes = setup.config.elements_per_microtubule + 1;
+    let mut forcing = DyneinForcing::off(nodes);
+    forcing.angular_frequency = setup.angular_frequency;
+    forcing.stroke = Some(StrokeForcing {
+        activity: PairActivity::Signed,
+        mean: vec![f; nodes],
+        cosine: Vec::new(),
+        sine: Vec::new(),
+    });
+    let mut ax = Axoneme::new(&setup.config)?;
+    ax.set_dynein(&forcing)?;
+    ax.solve_static(0.0, 4, &setup.newton)?;
+    let c = ax.centreline();
+    let n = c.len() - 1;
+    let (lo, hi) = (n / 4, 3 * n / 4);
+    let mean = (lo..hi)
+        .map(|j| {
+            let d = c[j + 1] - c[j];
+            d.y.atan2(d.x)
+        })
+        .sum::<f64>()
+        / (hi - lo) as f64;
+    Ok(mean / f)
+}
+
+/// The quasi-static start of the stroke fit: the bend force whose local tangent angle
+/// `gain · f` (rad, [`bend_gain`]) is the target's at every segment midpoint and at
+/// `samples` phases `ωt = 2πl/samples` (observed phase `ωt + ψ`), projected on `K` knots
+/// (least squares in s) and harmonics 0..H (the discrete Fourier coefficients, exact for
+/// H < samples/2). The drag's lag behind the force and the base layer are left out.
+#[allow(clippy::too_many_arguments)]
+pub fn quasi_static_stroke(
+    target: &dyn BeatTarget,
+    stations: usize,
+    samples: usize,
+    knots: usize,
+    harmonics: usize,
+    activity: PairActivity,
+    phase_shift: f64,
+    gain: f64,
+) -> Result<StrokeParameters> {
+    if knots < 2 || stations < 2 || 2 * harmonics >= samples {
+        return Err(AxonemeError::InvalidParameter {
+            name: "knots",
+            value: knots as f64,
+            reason: "need >= 2 knots, >= 2 stations and harmonics < samples / 2",
+        });
+    }
+    // angles θ[l][j] at the segment midpoints
+    let angles: Vec<Vec<f64>> = (0..samples)
+        .map(|l| {
+            let phase = 2.0 * PI * l as f64 / samples as f64 + phase_shift;
+            let shape = target.shape(phase, stations);
+            shape
+                .windows(2)
+                .map(|w| (w[1].0 - w[0].0).atan2(w[1].1 - w[0].1))
+                .collect()
+        })
+        .collect();
+    // the cardinal splines through the knots, at the midpoints
+    let knot_s: Vec<f64> = (0..knots).map(|i| i as f64 / (knots - 1) as f64).collect();
+    let mids: Vec<f64> = (0..stations)
+        .map(|j| (j as f64 + 0.5) / stations as f64)
+        .collect();
+    let mut basis = DMatrix::<f64>::zeros(stations, knots);
+    for i in 0..knots {
+        let mut e = vec![0.0; knots];
+        e[i] = 1.0;
+        let sp = CubicSpline::natural(&knot_s, &e).ok_or(AxonemeError::InvalidParameter {
+            name: "knots",
+            value: knots as f64,
+            reason: "no spline through the knots",
+        })?;
+        for (j, s) in mids.iter().enumerate() {
+            basis[(j, i)] = sp.eval(*s);
+        }
+    }
+    let normal = (basis.transpose() * &basis)
+        .cholesky()
+        .ok_or(AxonemeError::InvalidParameter {
+            name: "knots",
+            value: knots as f64,
+            reason: "more knots than the stations resolve",
+        })?;
+    let mut values = Vec::with_capacity(knots * (1 + 2 * harmonics));
+    for i in 0..1 + 2 * harmonics {
+        let n = i.div_ceil(2) as f64;
+        let profile = DVector::from_iterator(
+            stations,
+            (0..stations).map(|j| {
+                let mut v = 0.0;
+                for (l, a) in angles.iter().enumerate() {
+                    let tau = 2.0 * PI * l as f64 / samples as f64;
+                    let w = match i {
+                        0 => 1.0,
+                        _ if i % 2 == 1 => 2.0 * (n * tau).cos(),
+                        _ => 2.0 * (n * tau).sin(),
+                    };
+                    v += w * a[j];
+                }
+                v / samples as f64 / gain
+            }),
+        );
+        let fit = normal.solve(&(basis.transpose() * profile));
+        values.extend(fit.iter());
+    }
+    Ok(StrokeParameters {
+        activity,
+        harmonics,
+        values,
+        phase_shift,
+    })
+}
+
 /// Centreline shapes over the sampled beat.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulatedCycle {
@@ -405,9 +660,80 @@ pub fn best_phase_shift(
     (psi, cost(psi))
 }
 
+/// The asymmetry of a beat from its tip path, sampled at equal times over one cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StrokeMetrics {
+    /// Signed area enclosed by the tip path in the (x, h) plane (units of L²), positive
+    /// anticlockwise with x to the right and h up. The observed sense is clockwise (negative):
+    /// out high in +x (the effective stroke), back low in -x (the recovery).
+    pub area: f64,
+    /// Fraction of the cycle in which the tip moves in +x (the effective stroke).
+    pub effective_fraction: f64,
+    /// Highest tip during the recovery (tip moving in -x), units of L.
+    pub recovery_height: f64,
+    /// Highest tip during the effective stroke, units of L.
+    pub effective_height: f64,
+    /// Tip sweep in x, units of L.
+    pub sweep: f64,
+}
+
+impl StrokeMetrics {
+    /// The metrics of the tip positions `(x, h)` (units of L) at equal times over a cycle.
+    pub fn of(tips: &[(f64, f64)]) -> Self {
+        let n = tips.len();
+        let (mut area, mut forward) = (0.0, 0usize);
+        let (mut rec, mut eff) = (f64::MIN, f64::MIN);
+        for l in 0..n {
+            let (a, b) = (tips[l], tips[(l + 1) % n]);
+            // the shoelace term; anticlockwise (x right, h up) is positive
+            area += 0.5 * (a.0 * b.1 - b.0 * a.1);
+            let height = 0.5 * (a.1 + b.1);
+            if b.0 > a.0 {
+                forward += 1;
+                eff = eff.max(height);
+            } else {
+                rec = rec.max(height);
+            }
+        }
+        let xs = tips.iter().map(|t| t.0);
+        let sweep = xs.clone().fold(f64::MIN, f64::max) - xs.fold(f64::MAX, f64::min);
+        StrokeMetrics {
+            area,
+            effective_fraction: forward as f64 / n as f64,
+            recovery_height: rec,
+            effective_height: eff,
+            sweep,
+        }
+    }
+
+    /// The metrics of a simulated cycle (tip `y` along the stroke, `x` the height).
+    pub fn of_cycle(cycle: &SimulatedCycle, length: f64) -> Self {
+        let tips: Vec<(f64, f64)> = cycle
+            .shapes
+            .iter()
+            .map(|s| {
+                let t = s.last().copied().unwrap_or_default();
+                (t.y / length, t.x / length)
+            })
+            .collect();
+        Self::of(&tips)
+    }
+
+    /// The metrics of `target` at `samples` equal phases.
+    pub fn of_target(target: &dyn BeatTarget, samples: usize) -> Self {
+        let tips: Vec<(f64, f64)> = (0..samples)
+            .map(|l| {
+                let shape = target.shape(2.0 * PI * l as f64 / samples as f64, 20);
+                shape[20]
+            })
+            .collect();
+        Self::of(&tips)
+    }
+}
+
 /// One accepted Levenberg-Marquardt iterate, for progress reports.
 #[derive(Debug, Clone, PartialEq)]
-pub struct FitProgress {
+pub struct FitProgress<P = BeatParameters> {
     /// Iteration (0: the initial guess).
     pub iteration: usize,
     /// RMS centreline distance (units of L).
@@ -417,7 +743,7 @@ pub struct FitProgress {
     /// Simulations so far.
     pub simulations: usize,
     /// The parameters.
-    pub parameters: BeatParameters,
+    pub parameters: P,
 }
 
 /// Why [`fit`] stopped.
@@ -434,9 +760,9 @@ pub enum FitStop {
 
 /// Result of [`fit`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct FitReport {
+pub struct FitReport<P = BeatParameters> {
     /// The best parameters found.
-    pub parameters: BeatParameters,
+    pub parameters: P,
     /// Their simulated cycle.
     pub cycle: SimulatedCycle,
     /// RMS centreline distance to the observed beat (units of L).
@@ -456,15 +782,15 @@ pub struct FitReport {
 /// Levenberg-Marquardt fit of [`BeatParameters`] to `target` from `initial`; at most `max_iterations`
 /// Jacobian evaluations; stops when an accepted step lowers the RMS by less than
 /// `relative_tolerance` or the damping exceeds 1e8. `progress` sees every accepted iterate.
-pub fn fit(
+pub fn fit<P: FitParameters>(
     setup: &CycleSetup,
     target: &dyn BeatTarget,
-    initial: &BeatParameters,
+    initial: &P,
     fluid: &dyn CentrelineFluid,
     max_iterations: usize,
     relative_tolerance: f64,
-    progress: &mut dyn FnMut(&FitProgress),
-) -> Result<FitReport> {
+    progress: &mut dyn FnMut(&FitProgress<P>),
+) -> Result<FitReport<P>> {
     setup.validate()?;
     let length = setup.config.geometry.length;
     let omega = setup.angular_frequency;
@@ -472,7 +798,7 @@ pub fn fit(
     let simulate = |u: &[f64]| -> Result<(SimulatedCycle, Vec<f64>)> {
         let p = initial.with_unknowns(u, length);
         let cycle = simulate_cycle(setup, &p.forcing(nodes, length, omega)?, fluid)?;
-        let r = residuals(&cycle, target, length, omega, p.phase_shift);
+        let r = residuals(&cycle, target, length, omega, p.phase_shift());
         Ok((cycle, r))
     };
     let mut u = initial.to_unknowns(length);
@@ -496,7 +822,8 @@ pub fn fit(
     let h = 1e-2;
     'outer: while iterations < max_iterations {
         // Jacobian: forcing columns simulated in parallel, the phase column from the cycle.
-        let columns: Vec<std::result::Result<Vec<f64>, usize>> = (0..n - 1)
+        let phase = usize::from(initial.fits_phase_shift());
+        let columns: Vec<std::result::Result<Vec<f64>, usize>> = (0..n - phase)
             .into_par_iter()
             .map(|j| {
                 let mut up = u.clone();
@@ -517,9 +844,7 @@ pub fn fit(
                 }
             })
             .collect();
-        simulations += n - 1;
-        let psi = u[n - 1];
-        let rp = residuals(&cycle, target, length, omega, psi + h);
+        simulations += n - phase;
         let m = r.len();
         let mut jac = DMatrix::<f64>::zeros(m, n);
         for (j, col) in columns.into_iter().enumerate() {
@@ -528,8 +853,12 @@ pub fn fit(
                 Err(_) => failed += 2,
             }
         }
-        for i in 0..m {
-            jac[(i, n - 1)] = (rp[i] - r[i]) / h;
+        if phase == 1 {
+            let psi = u[n - 1];
+            let rp = residuals(&cycle, target, length, omega, psi + h);
+            for i in 0..m {
+                jac[(i, n - 1)] = (rp[i] - r[i]) / h;
+            }
         }
         let rv = DVector::from_column_slice(&r);
         let jtj = jac.transpose() * &jac;

@@ -61,6 +61,8 @@ pub mod config;
 
 pub mod phase;
 
+pub mod stroke;
+
 pub mod axoneme;
 
 pub mod observed;
@@ -68,7 +70,7 @@ pub mod observed;
 pub mod fit;
 
 pub use axoneme::{Axoneme, AxonemeState, CentrelineLoad, slender_body_drag};
-pub use config::{AxonemeConfig, DyneinForcing, DyneinWave};
+pub use config::{AxonemeConfig, DyneinForcing, DyneinWave, PairActivity, StrokeForcing};
 pub use error::{AxonemeError, Result};
 pub use solver::{Bdf2, Bdf2History, NewtonParameters, Rk23, Rk23Parameters, SolveReport};
 pub use structure::{NodalLoad, Parent, Structure};

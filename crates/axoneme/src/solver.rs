@@ -214,6 +214,9 @@ impl Structure {
         for (d, a) in self.drive.iter_mut().zip(&drive_full) {
             d.amplitude = *a;
         }
+        if let Some(st) = &mut self.stroke {
+            st.scale = 1.0;
+        }
         result
     }
 
@@ -258,6 +261,9 @@ impl Structure {
         let rot = self.rotational_mask();
         for (d, a) in self.drive.iter_mut().zip(drive_full) {
             d.amplitude = a * lambda;
+        }
+        if let Some(st) = &mut self.stroke {
+            st.scale = lambda;
         }
         let mut asm = Assembly::default();
         let mut report = SolveReport {

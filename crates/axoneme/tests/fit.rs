@@ -3,10 +3,11 @@
 //! recovery of known parameters from a beat simulated with them.
 
 use metachron_axoneme::fit::{
-    self, BeatParameters, BeatTarget, ConstantLoads, CycleSetup, SimulatedCycle, pair_weight,
+    self, BeatParameters, BeatTarget, ConstantLoads, CycleSetup, FitParameters, SimulatedCycle,
+    StrokeParameters, pair_weight,
 };
 use metachron_axoneme::observed::ObservedBeat;
-use metachron_axoneme::{AxonemeConfig, CentrelineLoad, NewtonParameters};
+use metachron_axoneme::{AxonemeConfig, CentrelineLoad, NewtonParameters, PairActivity};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -227,4 +228,72 @@ fn fit_recovers_the_parameters_of_a_simulated_beat() {
         "psi = {}",
         p.phase_shift
     );
+}
+
+/// The stroke parameters (a time mean and one harmonic, two knots each: 6 unknowns, ψ held)
+/// of a beat simulated with them are recovered from a start 30 % off (signed activity). The
+/// switching activity is left out: a motor that switches on within a step makes the discrete
+/// cycle a non-smooth function of the parameters, and Levenberg-Marquardt stalls near 1e-3 L
+/// from such a start (8 iterations: 4.1e-3 L to 8.1e-4 L).
+#[test]
+fn fit_recovers_the_stroke_parameters_of_a_simulated_beat() {
+    let mut config = AxonemeConfig::paper();
+    config.elements_per_microtubule = 6;
+    let setup = CycleSetup {
+        config,
+        angular_frequency: OMEGA,
+        steps_per_beat: 20,
+        transient_beats: 0,
+        samples: 5,
+        newton: NewtonParameters::default(),
+    };
+    // c₀, c₁, s₁ at the base and the tip (N/m)
+    let truth = StrokeParameters {
+        activity: PairActivity::Signed,
+        harmonics: 1,
+        values: vec![2e-5, 4e-5, 9e-5, 3e-5, -3e-5, 5e-5],
+        phase_shift: 0.5,
+    };
+    let cycle =
+        fit::simulate_cycle(&setup, &truth.forcing(7, L, OMEGA).unwrap(), &drag(7)).unwrap();
+    let target = SampledBeat {
+        phase0: OMEGA * cycle.times[0] + truth.phase_shift,
+        shapes: cycle
+            .shapes
+            .iter()
+            .map(|s| s.iter().map(|p| (p.y / L, p.x / L)).collect())
+            .collect(),
+    };
+    let start = StrokeParameters {
+        values: truth
+            .values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v * if i % 2 == 0 { 1.3 } else { 0.7 })
+            .collect(),
+        ..truth.clone()
+    };
+    let mut rms = Vec::new();
+    let report = fit::fit(&setup, &target, &start, &drag(7), 6, 1e-9, &mut |p| {
+        rms.push(p.rms)
+    })
+    .unwrap();
+    eprintln!(
+        "stroke fit of a simulated beat: RMS {:.3e} -> {:.3e} L in {} iterations, {} simulations; {:?}",
+        rms[0], report.rms, report.iterations, report.simulations, report.parameters.values
+    );
+    assert!(rms[0] > 1e-3, "the start is too close: {}", rms[0]);
+    assert!(
+        rms.windows(2).all(|w| w[1] < w[0]),
+        "RMS not decreasing: {rms:?}"
+    );
+    assert!(
+        report.rms < 1e-4 * rms[0],
+        "RMS after the fit {}",
+        report.rms
+    );
+    for (a, b) in report.parameters.values.iter().zip(&truth.values) {
+        assert!((a - b).abs() < 1e-3 * b.abs(), "knot {a} vs {b}");
+    }
+    assert_eq!(report.parameters.phase_shift, 0.5);
 }

@@ -4,11 +4,9 @@
 //! layout (`crate::block`).
 
 use super::Structure;
-use super::build::StationDrive;
 use super::dofs::Group;
 use crate::block::{BlockLayout, BlockScatter};
 use crate::element::LocalMatrix;
-use crate::element::dynein::DyneinPair;
 use crate::element::sliding::SlidingMatrix;
 use crate::element::tie::TieMatrix;
 use crate::error::{AxonemeError, Result};
@@ -121,7 +119,7 @@ impl Structure {
                 let l = &self.sliding[i];
                 match self.link_motor[i] {
                     Some(m) => {
-                        let force = self.dynein_force(&self.dyneins[m], &self.drive[m], t);
+                        let force = self.dynein_force(m, t);
                         let stiffness = l.stiffness;
                         l.generalized(
                             &self.x,
@@ -145,25 +143,28 @@ impl Structure {
             let slots = self.slots_frame(b.nodes);
             visit(&slots, f.as_slice(), tangent.then_some(k.as_slice()));
         }
-        for ((d, drive), _) in self
-            .dyneins
-            .iter()
-            .zip(&self.drive)
-            .zip(&self.motor_paired)
-            .filter(|(_, p)| !**p)
-        {
-            let force = self.dynein_force(d, drive, t);
+        for (m, d) in self.dyneins.iter().enumerate() {
+            if self.motor_paired[m] {
+                continue;
+            }
+            let force = self.dynein_force(m, t);
             let f = d.evaluate(&self.x, &self.r, force, tangent.then_some(&mut k24));
             let slots = self.slots_frame4(d.nodes(), [true; 4]);
             visit(&slots, f.as_slice(), tangent.then_some(k24.as_slice()));
         }
     }
 
-    /// Dynein station force at time `t` (internal units).
-    pub(crate) fn dynein_force(&self, d: &DyneinPair, drive: &StationDrive, t: f64) -> f64 {
-        drive.amplitude
-            * (drive.wavenumber * d.arc_length - self.drive_frequency * t + drive.phase).cos()
-            * d.tributary_length
+    /// Force of dynein station `m` at time `t` (internal units): eq. 12 plus the stroke
+    /// forcing.
+    pub(crate) fn dynein_force(&self, m: usize, t: f64) -> f64 {
+        let (d, drive) = (&self.dyneins[m], &self.drive[m]);
+        let mut per_length = drive.amplitude
+            * (drive.wavenumber * d.arc_length - self.drive_frequency * t + drive.phase).cos();
+        if let Some(st) = &self.stroke {
+            let f = crate::stroke::bend(st.station(m), self.drive_frequency * t - st.phase);
+            per_length += crate::stroke::pair_force(st.activity, d.pair, st.scale * f);
+        }
+        per_length * d.tributary_length
     }
 
     /// Build the sparse pattern of the tangent (and its block layout, where the nodes are

@@ -78,6 +78,27 @@ pub(crate) struct StationDrive {
     pub phase: f64,
 }
 
+/// The stroke forcing of every dynein station ([`crate::stroke`]), internal units: the
+/// station's force is `pair_force(activity, pair, scale · f(s, ω t - phase)) ·
+/// tributary_length`, with `f`'s coefficients `[c₀, c₁, s₁, ...]` (force per length) at
+/// `coefficients[station * width..][..width]`.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct StrokeDrive {
+    pub activity: crate::config::PairActivity,
+    pub width: usize,
+    pub coefficients: Vec<f64>,
+    pub phase: f64,
+    /// Load factor of the static start (1 otherwise).
+    pub scale: f64,
+}
+
+impl StrokeDrive {
+    /// The coefficients of station `m`.
+    pub fn station(&self, m: usize) -> &[f64] {
+        &self.coefficients[m * self.width..(m + 1) * self.width]
+    }
+}
+
 impl Structure {
     fn add_node(
         &mut self,

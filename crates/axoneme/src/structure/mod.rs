@@ -31,7 +31,7 @@ mod correction;
 
 pub(crate) use assembly::Assembly;
 pub use build::NodalLoad;
-pub(crate) use build::StationDrive;
+pub(crate) use build::{StationDrive, StrokeDrive};
 pub use correction::Parent;
 
 use crate::element::beam::Beam;
@@ -80,6 +80,8 @@ pub struct Structure {
     motor_paired: Vec<bool>,
     pub(crate) drive: Vec<StationDrive>,
     pub(crate) drive_frequency: f64,
+    /// The stroke forcing beside eq. 12, if any.
+    pub(crate) stroke: Option<StrokeDrive>,
     loads: Vec<NodalLoad>,
     /// Station of each node, if grouped (block-tridiagonal tangent).
     stations: Option<Vec<usize>>,
@@ -127,6 +129,7 @@ impl Structure {
             motor_paired: Vec::new(),
             drive: Vec::new(),
             drive_frequency: 0.0,
+            stroke: None,
             loads: Vec::new(),
             stations: None,
             groups: dofs::ElementGroups::default(),
