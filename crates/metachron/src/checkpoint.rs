@@ -279,6 +279,22 @@ impl Checkpoint {
     }
 }
 
+/// Removes the temporary files of checkpoints whose writing was interrupted (a run killed
+/// between creating and renaming one) from the output folder `dir`. Best effort: what
+/// cannot be removed stays.
+pub fn remove_partial(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let name = name.to_string_lossy();
+        if name.starts_with(".checkpoint-") && name.ends_with(".tmp") {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
+}
+
 /// SHA-256 of a file, hexadecimal.
 pub fn sha256_file(path: &Path) -> io::Result<String> {
     use std::io::Read;

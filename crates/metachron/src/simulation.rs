@@ -620,6 +620,7 @@ pub fn run_to_dir(
 pub fn resume_dir(out: &Path, options: &RunOptions) -> Result<Summary, RunError> {
     let path = out.join(checkpoint::FILE);
     let checkpoint = Checkpoint::read(&path)?;
+    checkpoint::remove_partial(out);
     let scenario = checkpoint.scenario.load(&path)?;
     let simulation = Simulation::new(scenario)?;
     for w in simulation.warnings() {

@@ -140,6 +140,9 @@ fn a_run_killed_with_sigkill_resumes_to_the_same_bytes() {
     );
     assert!(!out.join("summary.json").exists());
 
+    // What a kill during the writing of a checkpoint leaves; the resume removes it.
+    let partial = out.join(".checkpoint-interrupted.tmp");
+    std::fs::write(&partial, b"half a checkpoint").unwrap();
     let output = metachron()
         .arg("resume")
         .arg(&out)
@@ -175,6 +178,7 @@ fn a_run_killed_with_sigkill_resumes_to_the_same_bytes() {
         !checkpoint_file.exists(),
         "the checkpoint is removed when the run completes"
     );
+    assert!(!partial.exists(), "the partial checkpoint is removed");
 }
 
 /// A run of the oscillator-damper pair through the library, from copies of the FMUs in
