@@ -107,4 +107,25 @@ pub enum OversetError {
         /// Depth of the background grid \[m\].
         depth: f64,
     },
+    /// The background solver stopped (a non-finite value, an unconverged constrained solve,
+    /// bad imposed faces).
+    #[error("background grid: {0}")]
+    Background(#[from] metachron_asl::AslError),
+    /// An iterative solve of the overset coupling did not converge.
+    #[error(
+        "{solver} did not converge at t = {time:e} s{}: {iterations} iterations, last relative change or residual {residual:e}",
+        cilium.map(|c| format!(" (cilium {c})")).unwrap_or_default()
+    )]
+    NotConverged {
+        /// Which solve: `"Schwarz iteration"` or `"cilium-grid Stokes GMRES"`.
+        solver: &'static str,
+        /// The cilium, for a cilium-grid solve.
+        cilium: Option<usize>,
+        /// Time \[s\] of the configuration.
+        time: f64,
+        /// Iterations spent.
+        iterations: usize,
+        /// Last relative change (Schwarz) or residual (GMRES).
+        residual: f64,
+    },
 }

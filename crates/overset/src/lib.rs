@@ -9,7 +9,9 @@
 //! Modules in dependency order: [`error`] -> [`centreline`] (spline, frame) -> [`geometry`]
 //! (finite-volume metrics, exact geometric conservation) -> [`interpolation`] (background
 //! donors, eq. 16) -> [`cilium_grid`] (eq. 11, tip cap, overlap rule, bad-geometry checks,
-//! location of points) -> [`hole`] (background nodes inside cilium grids, Section 4.3 step 3).
+//! location of points) -> [`hole`] (background nodes inside cilium grids, Section 4.3 step 3)
+//! -> [`diffusion`], [`krylov`], [`stokes`] (the flow on a body-fitted grid) -> [`coupled`]
+//! (cilia in the background liquid, both ways, quasi-steady).
 //!
 //! ```
 //! use metachron_overset::{CentrelineInput, CiliumGrid, CiliumGridParameters};
@@ -25,6 +27,7 @@
 
 pub mod centreline;
 pub mod cilium_grid;
+pub mod coupled;
 pub mod diffusion;
 pub mod error;
 pub mod geometry;
@@ -38,6 +41,7 @@ pub use centreline::{CentrelineInput, CubicSpline, SampledCentreline, V3};
 pub use cilium_grid::{
     CiliumGrid, CiliumGridParameters, LogicalPoint, OverlapRule, advance_all, check_overlap,
 };
+pub use coupled::{OversetSettings, OversetSolution, QuasiSteadyOverset};
 pub use diffusion::{BoundaryFace, CsrMatrix, DiffusionOperator, boundary_faces};
 pub use error::OversetError;
 pub use geometry::HexGrid;

@@ -1,0 +1,374 @@
+//! Cilia in the periciliary liquid by the overset method, quasi-steady: the Stokes flow at one
+//! instant of a configuration of cilia (node positions and velocities), resolved on each
+//! cilium's body-fitted grid and on the background, coupled both ways (Section 4.3) and
+//! iterated to convergence (Schwarz).
+//!
+//! **Why quasi-steady.** In the PCL the Womersley number of a beating cilium,
+//! $\omega L^2/\nu = 2\pi \cdot 15\,\mathrm{Hz} \cdot (7\,\mu m)^2 / 10^{-6}\,m^2/s \approx 5\times10^{-3}$,
+//! is tiny: the flow follows the cilia without memory, and the Stokes flow at each instant is
+//! the flow. (The mucus, viscoelastic, has memory; this solver does not carry it.)
+//!
+//! One [`QuasiSteadyOverset::solve`]:
+//! 1. the cilium grids are generated from the node positions and checked (fold, wall cut,
+//!    overlap across the periodic images);
+//! 2. the background faces within the hole radius of a centreline are cut
+//!    ([`crate::cut_holes`]); with the hole radius of [`crate::OverlapRule`] every constrained
+//!    face lies in the liquid;
+//! 3. Schwarz iteration: the holes take the cilium grids' velocities
+//!    ([`crate::hole_velocities`]) as constraints of one background step of a very long time
+//!    step (BDF2 recommended: a steady solve), then each cilium grid solves steady Stokes
+//!    with no-slip on the membrane (the membrane velocity from the node velocities), zero
+//!    velocity on its base annulus in the wall, and the background's velocity, interpolated,
+//!    on its outer surface; the hole values are relaxed with Aitken's factor, until they change
+//!    by less than the tolerance;
+//! 4. the membrane tractions are lumped on the interface nodes ([`crate::CiliumGrid::lump_on_nodes`]).
+//!
+//! The cilium grids are solved in parallel (rayon): within an iteration they decouple.
+
+use crate::centreline::{CentrelineInput, V3};
+use crate::cilium_grid::{CiliumGrid, CiliumGridParameters, check_overlap};
+use crate::error::OversetError;
+use crate::hole::{cut_holes, hole_velocities};
+use crate::interpolation::{BackgroundInterpolator, Interpolation, XBoundary};
+use crate::stokes::{StokesOperator, StokesState};
+use metachron_asl::{BottomBoundary, ImposedVelocity, Simulation, TopBoundary};
+use rayon::prelude::*;
+
+/// Tunables of [`QuasiSteadyOverset`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OversetSettings {
+    /// Background -> cilium-grid interpolation (default: trilinear, the paper's eq. 16).
+    pub interpolation: Interpolation,
+    /// The Schwarz iteration stops when no hole value changes by more than this fraction of
+    /// the largest node speed (default: `1e-6`).
+    pub schwarz_tolerance: f64,
+    /// Largest number of Schwarz iterations (default: `60`).
+    pub max_schwarz_iterations: usize,
+    /// Relative GMRES tolerance of the cilium-grid Stokes solves (default: `1e-10`).
+    pub stokes_tolerance: f64,
+    /// Largest number of GMRES iterations of one cilium-grid solve (default: `2000`).
+    pub stokes_max_iterations: usize,
+    /// The background step \[s\] of a steady solve (default: `1000` s; its inertia term
+    /// rho / dt is then ten orders below mu / h^2 on the paper's grid).
+    pub background_step: f64,
+}
+
+impl Default for OversetSettings {
+    fn default() -> Self {
+        Self {
+            interpolation: Interpolation::Trilinear,
+            schwarz_tolerance: 1e-6,
+            max_schwarz_iterations: 60,
+            stokes_tolerance: 1e-10,
+            stokes_max_iterations: 2000,
+            background_step: 1e3,
+        }
+    }
+}
+
+/// What one [`QuasiSteadyOverset::solve`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OversetSolution {
+    /// Hydrodynamic force \[N\] on each interface node of each cilium (`[cilium][node]`), as
+    /// `docs/interface.md` defines F (the liquid's force on the cilium).
+    pub node_forces: Vec<Vec<V3>>,
+    /// Power \[W\] each cilium puts into the liquid.
+    pub power: Vec<f64>,
+    /// Schwarz iterations done.
+    pub schwarz_iterations: usize,
+    /// Largest change of a hole value in the last iteration, relative to the largest node
+    /// speed.
+    pub last_change: f64,
+    /// GMRES iterations of the cilium-grid solves, summed over the iterations and the cilia.
+    pub stokes_iterations: usize,
+}
+
+/// One cilium's grid, operator, solution and boundary classification.
+#[derive(Debug)]
+struct Body {
+    grid: CiliumGrid,
+    operator: StokesOperator,
+    state: StokesState,
+    /// Boundary velocities in the order of the operator's boundary faces.
+    ub: Vec<V3>,
+    /// Outer faces (values from the background; the zero-flux correction acts on them).
+    outer: Vec<usize>,
+    /// Membrane faces in the order `k * n_theta + j` of [`CiliumGrid::lump_on_nodes`].
+    membrane: Vec<usize>,
+}
+
+/// The quasi-steady overset solver of cilia in a background liquid (module documentation).
+#[derive(Debug)]
+pub struct QuasiSteadyOverset {
+    background: Simulation,
+    interpolator: BackgroundInterpolator,
+    params: CiliumGridParameters,
+    hole_radius: f64,
+    settings: OversetSettings,
+    viscosity: f64,
+    bodies: Vec<Body>,
+}
+
+impl QuasiSteadyOverset {
+    /// On the background `background` (a PCL-only model: the cilium grids carry the PCL
+    /// viscosity), cilium grids of `params`, holes of radius `hole_radius` \[m\].
+    ///
+    /// # Errors
+    /// [`OversetError::InvalidParameter`] when the background has a mucus layer or the hole
+    /// radius does not lie between the membrane and the outer radius.
+    pub fn new(
+        background: Simulation,
+        params: CiliumGridParameters,
+        hole_radius: f64,
+        settings: OversetSettings,
+    ) -> Result<Self, OversetError> {
+        let p = background.model().parameters();
+        if p.grid.mucus_cells > 0 {
+            return Err(OversetError::InvalidParameter {
+                name: "background",
+                reason: "the quasi-steady overset solver takes a PCL-only background".into(),
+            });
+        }
+        if !(hole_radius > params.radius && hole_radius < params.outer_radius) {
+            return Err(OversetError::InvalidParameter {
+                name: "hole_radius",
+                reason: format!(
+                    "must lie between the radius {:e} m and the outer radius {:e} m, got {hole_radius:e}",
+                    params.radius, params.outer_radius
+                ),
+            });
+        }
+        let viscosity = p.pcl_viscosity;
+        let interpolator =
+            BackgroundInterpolator::new(background.model().grid(), settings.interpolation);
+        Ok(Self {
+            background,
+            interpolator,
+            params,
+            hole_radius,
+            settings,
+            viscosity,
+            bodies: Vec::new(),
+        })
+    }
+
+    /// The background simulation (its velocity is the liquid's, after a solve).
+    pub fn background(&self) -> &Simulation {
+        &self.background
+    }
+
+    /// The cilium grids of the last solve.
+    pub fn grids(&self) -> impl Iterator<Item = &CiliumGrid> {
+        self.bodies.iter().map(|b| &b.grid)
+    }
+
+    /// The flow of the cilia `cilia` (base to tip nodes, positions and velocities) at time
+    /// `time` \[s\] (module documentation).
+    ///
+    /// # Errors
+    /// Bad geometry ([`OversetError::Fold`], [`OversetError::WallCut`],
+    /// [`OversetError::Overlap`], [`OversetError::BadCentreline`]), a failed background step
+    /// ([`OversetError::Background`]), or an iteration that does not converge
+    /// ([`OversetError::NotConverged`]).
+    pub fn solve(
+        &mut self,
+        cilia: &[CentrelineInput<'_>],
+        time: f64,
+    ) -> Result<OversetSolution, OversetError> {
+        let params = self.params;
+        let mu = self.viscosity;
+        let grids: Vec<CiliumGrid> = cilia
+            .par_iter()
+            .enumerate()
+            .map(|(c, input)| CiliumGrid::new(params, c, input, time))
+            .collect::<Result<_, _>>()?;
+        let g = self.background.model().grid().clone();
+        check_overlap(&grids, Some([g.length_y(), g.length_z()]))?;
+        let nr = params.radial_cells;
+        self.bodies = grids
+            .into_par_iter()
+            .map(|grid| {
+                let operator = StokesOperator::new(grid.grid(), 0.0, mu);
+                let faces = operator.boundary_faces();
+                let nt = params.azimuthal_cells;
+                let nk = params.axial_cells + params.cap_cells;
+                let mut membrane = vec![usize::MAX; nt * nk];
+                let mut outer = Vec::new();
+                let mut ub = vec![V3::zeros(); faces.len()];
+                for (b, f) in faces.iter().enumerate() {
+                    let (family, [i, j, k]) = f.face;
+                    if family == 0 && i == 0 {
+                        membrane[k * nt + j] = b;
+                        ub[b] = grid.membrane_velocity(j, k);
+                    } else if family == 0 && i == nr {
+                        outer.push(b);
+                    }
+                    // Family 2 at k = 0: the base annulus in the wall, at rest.
+                }
+                let cells = grid.grid().cell_count();
+                Body {
+                    grid,
+                    operator,
+                    state: StokesState::zeros(cells),
+                    ub,
+                    outer,
+                    membrane,
+                }
+            })
+            .collect();
+        let grids: Vec<CiliumGrid> = self.bodies.iter().map(|b| b.grid.clone()).collect();
+        let holes = cut_holes(&g, &grids, self.hole_radius);
+        let speed = cilia
+            .iter()
+            .flat_map(|c| c.velocities.iter())
+            .map(|v| V3::from(*v).norm())
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
+        let top = match self.background.model().parameters().top {
+            TopBoundary::Lid { velocity } => [Some(velocity[0]), Some(velocity[1])],
+            TopBoundary::AirShear { .. } => [None, None],
+        };
+        let bottom = match self.background.model().parameters().bottom {
+            BottomBoundary::NoSlip => Some(0.0),
+            BottomBoundary::FreeSlip => None,
+        };
+        let wall = [
+            XBoundary {
+                bottom,
+                top: top[0],
+            },
+            XBoundary {
+                bottom,
+                top: top[1],
+            },
+        ];
+        let dt = self.settings.background_step;
+        let mut stokes_iterations = 0;
+        let mut change = f64::INFINITY;
+        // The interface unknowns are the hole values h; one sweep maps them to G(h) (background
+        // step, interpolation, cilium-grid solves, hole values of the new solutions), and the
+        // iteration is h <- h + omega (G(h) - h) with Aitken's dynamic omega (Irons and Tuck
+        // 1969; Kuettler and Wall 2008), starting from omega = 1.
+        let mut values: Vec<f64> = vec![0.0; holes.len()];
+        let mut residual_old: Vec<f64> = Vec::new();
+        let mut omega: f64 = 1.0;
+        for iteration in 1..=self.settings.max_schwarz_iterations {
+            let imposed: Vec<ImposedVelocity> = holes
+                .iter()
+                .zip(&values)
+                .map(|(h, &value)| ImposedVelocity {
+                    component: h.component,
+                    index: h.index,
+                    value,
+                })
+                .collect();
+            let sim = &mut self.background;
+            sim.model_mut().set_imposed_velocities(imposed)?;
+            sim.model_mut().set_time(time - dt);
+            sim.step(dt)?;
+            // Background -> cilium-grid outer surfaces; the cilium-grid solves.
+            let velocity = self.background.model().velocity();
+            let interpolator = &self.interpolator;
+            let settings = self.settings;
+            let results: Vec<Result<usize, OversetError>> = self
+                .bodies
+                .par_iter_mut()
+                .map(|b| {
+                    let faces = b.operator.boundary_faces();
+                    for &o in &b.outer {
+                        b.ub[o] = interpolator.velocity(velocity, faces[o].centre, &wall)?;
+                    }
+                    b.operator
+                        .solve(
+                            &vec![V3::zeros(); b.state.velocity.len()],
+                            &mut b.ub,
+                            &b.outer,
+                            &mut b.state,
+                            settings.stokes_tolerance,
+                            settings.stokes_max_iterations,
+                        )
+                        .ok_or(OversetError::NotConverged {
+                            solver: "cilium-grid Stokes GMRES",
+                            cilium: Some(b.grid.cilium()),
+                            time,
+                            iterations: settings.stokes_max_iterations,
+                            residual: f64::NAN,
+                        })
+                })
+                .collect();
+            for r in results {
+                stokes_iterations += r?;
+            }
+            let fluid: Vec<[Vec<f64>; 3]> = self
+                .bodies
+                .iter()
+                .map(|b| {
+                    let comp = |d: usize| b.state.velocity.iter().map(|v| v[d]).collect();
+                    [comp(0), comp(1), comp(2)]
+                })
+                .collect();
+            let next = hole_velocities(&holes, &grids, &fluid);
+            let residual: Vec<f64> = next.iter().zip(&values).map(|(n, h)| n.value - h).collect();
+            change = residual.iter().fold(0.0_f64, |m, r| m.max(r.abs())) / speed;
+            if !residual_old.is_empty() {
+                let (mut num, mut den) = (0.0, 0.0);
+                for (r, r0) in residual.iter().zip(&residual_old) {
+                    let d = r - r0;
+                    num += r0 * d;
+                    den += d * d;
+                }
+                if den > 0.0 {
+                    omega = (-omega * num / den).clamp(-2.0, 2.0);
+                }
+            }
+            values
+                .iter_mut()
+                .zip(&residual)
+                .for_each(|(h, r)| *h += omega * r);
+            residual_old = residual;
+            if change < self.settings.schwarz_tolerance {
+                let (node_forces, power) = self
+                    .bodies
+                    .par_iter()
+                    .map(|b| {
+                        // Membrane faces of zero area (none on today's grids) carry no force.
+                        let present: Vec<usize> = b
+                            .membrane
+                            .iter()
+                            .copied()
+                            .filter(|&m| m != usize::MAX)
+                            .collect();
+                        let computed =
+                            b.operator
+                                .face_forces(&b.state, &b.ub, &present, b.grid.grid());
+                        let mut forces = vec![V3::zeros(); b.membrane.len()];
+                        let mut power = 0.0;
+                        let mut next = computed.iter().zip(&present);
+                        for (slot, &m) in forces.iter_mut().zip(&b.membrane) {
+                            if m != usize::MAX {
+                                let (f, _) = next.next().expect("one force per present face");
+                                *slot = *f;
+                                power -= f.dot(&b.ub[m]);
+                            }
+                        }
+                        (b.grid.lump_on_nodes(&forces), power)
+                    })
+                    .unzip();
+                return Ok(OversetSolution {
+                    node_forces,
+                    power,
+                    schwarz_iterations: iteration,
+                    last_change: change,
+                    stokes_iterations,
+                });
+            }
+        }
+        Err(OversetError::NotConverged {
+            solver: "Schwarz iteration",
+            cilium: None,
+            time,
+            iterations: self.settings.max_schwarz_iterations,
+            residual: change,
+        })
+    }
+}
