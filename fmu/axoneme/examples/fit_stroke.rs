@@ -14,7 +14,8 @@
 //! static structure (`fit::bend_gain`), is the observed one, projected on K knots and
 //! harmonics 0..H (ψ then the observed phase of the straightest shape). Levenberg-Marquardt then
 //! fits the K (1 + 2H) knot values (from the start times `--scale A`, default 1), the
-//! observation's phase origin ψ held (`--psi` overrides it).
+//! observation's phase origin ψ held (`--psi` overrides it). `--values` replaces the start's
+//! knot values (the list that every iteration prints), to continue a fit.
 //!
 //! Defaults: `target/fit-stroke`, 8 iterations, 80 steps per beat, 5 knots, 3 harmonics,
 //! switching, continuation, `fmu/axoneme/resources/single`. Writes `dynein.toml` (the `[dynein]` section),
@@ -54,6 +55,7 @@ struct Options {
     psi: Option<f64>,
     scale: f64,
     continuation: bool,
+    values: Option<Vec<f64>>,
     resources: PathBuf,
 }
 
@@ -69,6 +71,7 @@ fn options() -> Result<Options, String> {
         psi: None,
         scale: 1.0,
         continuation: true,
+        values: None,
         resources: root.join("resources/single"),
     };
     let mut args = std::env::args().skip(1);
@@ -118,10 +121,22 @@ fn options() -> Result<Options, String> {
                     }
                 }
             }
+            "--values" => {
+                o.values = Some(
+                    value
+                        .trim_matches(['[', ']'])
+                        .split(',')
+                        .map(|v| v.trim().parse::<f64>())
+                        .collect::<Result<_, _>>()
+                        .map_err(|_| {
+                            format!("--values expects a list of numbers, got {value:?}")
+                        })?,
+                )
+            }
             "--resources" => o.resources = value.into(),
             _ => {
                 return Err(format!(
-                    "unknown option {flag}; options: --out DIR --iterations N --steps-per-beat N --knots K --harmonics H --activity switching|signed --psi RAD --scale A --start continuation|quasi-static --resources DIR"
+                    "unknown option {flag}; options: --out DIR --iterations N --steps-per-beat N --knots K --harmonics H --activity switching|signed --psi RAD --scale A --start continuation|quasi-static --values LIST --resources DIR"
                 ));
             }
         }
@@ -130,6 +145,54 @@ fn options() -> Result<Options, String> {
         return Err("--knots must be at least 2".into());
     }
     Ok(o)
+}
+
+/// Whether the beat is a stable cycle: the tip of a run from the static equilibrium at t = 0
+/// against one whose fluid resistance is `hold` times larger over the first quarter beat
+/// (which holds the cilium back), over three beats. Returns the difference at the end of
+/// the perturbation and the largest difference over beats 2 and 3, in units of L.
+fn stability(
+    setup: &fit::CycleSetup,
+    forcing: &DyneinForcing,
+    fluid: &Rft,
+    hold: f64,
+) -> Result<(f64, Vec<f64>), Box<dyn std::error::Error>> {
+    use metachron_axoneme::fit::CentrelineFluid;
+    use metachron_axoneme::{Axoneme, Bdf2, CentrelineLoad};
+    let steps = setup.steps_per_beat;
+    let dt = setup.period() / steps as f64;
+    let run = |hold: f64| -> Result<Vec<nalgebra::Vector3<f64>>, Box<dyn std::error::Error>> {
+        let mut ax = Axoneme::new(&setup.config)?;
+        ax.set_dynein(forcing)?;
+        let mut loads = vec![CentrelineLoad::zero(); ax.station_count()];
+        let mut apply =
+            |ax: &mut Axoneme, t: f64, factor: f64| -> Result<(), Box<dyn std::error::Error>> {
+                fluid.loads(t, &ax.centreline(), &ax.centreline_velocity(), &mut loads)?;
+                for l in &mut loads {
+                    l.resistance *= factor;
+                }
+                ax.set_centreline_loads(&loads)?;
+                Ok(())
+            };
+        apply(&mut ax, 0.0, 1.0)?;
+        ax.solve_static(0.0, 4, &setup.newton)?;
+        let mut bdf = Bdf2::new(setup.newton)?;
+        let mut tips = Vec::with_capacity(3 * steps);
+        for k in 0..3 * steps {
+            let t = k as f64 * dt;
+            apply(&mut ax, t, if k < steps / 4 { hold } else { 1.0 })?;
+            ax.step(&mut bdf, t, dt)?;
+            tips.push(*ax.centreline().last().ok_or("no centreline")?);
+        }
+        Ok(tips)
+    };
+    let (rest, held) = (run(1.0)?, run(hold)?);
+    let l = setup.config.geometry.length;
+    let diff = |k: usize| (rest[k] - held[k]).norm() / l;
+    let beats = (1..3)
+        .map(|b| (b * steps..(b + 1) * steps).map(diff).fold(0.0, f64::max))
+        .collect();
+    Ok((diff(steps / 4 - 1), beats))
 }
 
 /// The eq. 12 forcing `shipped` (the reduced fit: `p^(m) = (w_m + b_m) P(s)`, one
@@ -261,6 +324,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             gain,
         )?
     };
+    if let Some(v) = &o.values {
+        if v.len() != initial.values.len() {
+            return Err(format!(
+                "--values has {} numbers, the start {}",
+                v.len(),
+                initial.values.len()
+            )
+            .into());
+        }
+        initial.values.clone_from(v);
+    }
     for v in &mut initial.values {
         *v *= o.scale;
     }
@@ -278,13 +352,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let mut report_progress = |p: &FitProgress<StrokeParameters>| {
         println!(
-            "iteration {:2}: RMS {:.3} % of L, lambda {:.1e}, {} simulations, {:.0} s; peak |f| {:.3e} N/m",
+            "iteration {:2}: RMS {:.3} % of L, lambda {:.1e}, {} simulations, {:.0} s; peak |f| {:.3e} N/m; values {:?}",
             p.iteration,
             100.0 * p.rms,
             p.damping,
             p.simulations,
             start.elapsed().as_secs_f64(),
-            p.parameters.peak_bend(72)
+            p.parameters.peak_bend(72),
+            p.parameters.values
         );
     };
     let report = fit::fit(
@@ -358,6 +433,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "force budget: largest pair force {peak:.3e} N/m (bend force {peak_bend:.3e} N/m) against {MOTOR_BUDGET:.3e} N/m that 4000 dyneins of 6 pN over 9 doublets of 7 um support: {:.2} times",
         peak / MOTOR_BUDGET
     );
+    match stability(&setup, &forcing, &fluid, 10.0) {
+        Ok((first, beats)) => println!(
+            "stability: tip from rest vs after 10 times the drag over the first quarter beat: {first:.3e} L at the end of the perturbation, at most {} L over beats 2, 3",
+            beats
+                .iter()
+                .map(|d| format!("{d:.3e}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        Err(e) => println!("stability: the perturbed run fails: {e}"),
+    }
     let unforced = fit::simulate_cycle(&setup, &DyneinForcing::off(nodes), &fluid)?;
     let (_, rms_straight) = fit::best_phase_shift(&unforced, &ObservedBeat, length, omega, 72);
 
