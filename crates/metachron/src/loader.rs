@@ -599,6 +599,14 @@ impl Slave for FmuSlave {
         match self.fmu.doStep(t, h, flag) {
             fmi2Status::Ok | fmi2Status::Warning => Ok(StepOutcome::Complete),
             fmi2Status::Discard => {
+                // Say why at once: the master may halve the step and succeed, or stop with an
+                // error that names only the step.
+                for message in self.log.drain() {
+                    eprintln!(
+                        "[{}] step of {h} s at t = {t} s discarded: {message}",
+                        self.log.instance
+                    );
+                }
                 let mut last = f64::NAN;
                 let status = self
                     .fmu

@@ -159,3 +159,57 @@ fn an_unstable_run_stops_keeping_rows_and_aitken_survives_it() {
     let x = rows[1000][1];
     assert!(x > 0.99 && x < 1.0, "x(1) = {x}");
 }
+
+#[test]
+fn a_discarded_step_is_explained_by_what_the_fmu_logged() {
+    // Issue 15's report: the paper's phase rule jumps the phase of an isolated Axoneme so far
+    // in one step that the next step's Newton iteration diverges; the FMU says so, and the
+    // user must see it next to the master's error.
+    let axoneme = common::fmu("Axoneme");
+    let rft = common::fmu("Rft");
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("discard.toml");
+    std::fs::write(
+        &scenario,
+        format!(
+            r#"name = "discard"
+start_time = 0.0
+stop_time = 0.01
+step = 3.5714285714285714e-4
+
+[coupling]
+algorithm = "gauss-seidel"
+order = ["cilia", "fluid"]
+
+[[fmu]]
+name = "cilia"
+path = "{}"
+parameters = {{ phase_adaptation = true, phase_rule = "paper", "cilium[1].phi" = 0.5 }}
+
+[[fmu]]
+name = "fluid"
+path = "{}"
+"#,
+            axoneme.display(),
+            rft.display()
+        ),
+    )
+    .unwrap();
+    let out = metachron()
+        .arg("run")
+        .arg(&scenario)
+        .arg("--out")
+        .arg(dir.path().join("out"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("[cilia] step of") && stderr.contains("Newton diverged"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("coupling.on_discard = \"halve\""),
+        "{stderr}"
+    );
+}
