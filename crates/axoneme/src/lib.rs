@@ -9,7 +9,8 @@
 //! micrometres, piconewtons and milliseconds (converted in [`units`] only).
 //!
 //! Module order is dependency order: units → rotations → elements → sections → structure →
-//! solvers → spline → configuration → phase adaptation → axoneme → observed beat → fit.
+//! solvers → spline → configuration → phase adaptation → stroke forcing → axoneme → observed
+//! beat → fit.
 //!
 //! ```
 //! use metachron_axoneme::{Axoneme, AxonemeConfig, Bdf2, CentrelineLoad, DyneinForcing, NewtonParameters};
