@@ -111,7 +111,11 @@ fn main() {
         };
         let mut loads = vec![CiliumLoads::zeros(NODES)];
         stokeslets
-            .evaluate(&[r.clone()], &[v.clone()], &mut loads)
+            .evaluate(
+                std::slice::from_ref(&r),
+                std::slice::from_ref(&v),
+                &mut loads,
+            )
             .expect("Stokeslets");
         let fs: f64 = loads[0].force.iter().map(|f| f[1]).sum();
         let mut rl = FluidLoads::zeros(NODES);
