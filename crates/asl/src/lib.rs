@@ -44,8 +44,8 @@ pub use grid::{
 };
 pub use holes::{HoleConstraints, HoleTreatment};
 pub use model::{
-    AslModel, AslParameters, BottomBoundary, Component, ImposedVelocity, NumericalParameters,
-    TimeScheme, TopBoundary,
+    AslModel, AslParameters, AslState, BottomBoundary, Component, ImposedVelocity,
+    NumericalParameters, TimeScheme, TopBoundary,
 };
 pub use poisson::{PoissonSolver, SpectralLineSolver, XLineOperator};
 pub use time_stepping::{ProjectionStepper, Simulation};

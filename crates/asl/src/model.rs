@@ -1,7 +1,7 @@
 //! The two-layer airway-surface-liquid model: parameters, boundary conditions and state.
 
 use crate::error::AslError;
-use crate::field::{Field, VectorField};
+use crate::field::{Field, SymmetricTensorField, VectorField};
 use crate::grid::{CartesianGrid, Center, GridParameters};
 use crate::holes::{HoleConstraints, HoleTreatment};
 use crate::viscoelastic::{InterfaceClosure, Limiter, MaxwellParameters, ViscoelasticStress};
@@ -304,7 +304,104 @@ pub struct AslModel {
     pub(crate) iteration: u64,
 }
 
+/// Everything a step of [`AslModel`] reads and writes besides the parameters, the imposed
+/// velocities and the body force: a snapshot to roll back to ([`AslModel::state`],
+/// [`AslModel::restore`]), bit for bit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AslState {
+    time: f64,
+    iteration: u64,
+    history: bool,
+    last_dt: f64,
+    fields: [VectorField; 5],
+    scalars: [Field<Center>; 4],
+    walls: [[Vec<f64>; 2]; 2],
+    stress: Option<(SymmetricTensorField, bool)>,
+}
+
+impl AslState {
+    /// Simulated time of the snapshot \[s\].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+}
+
 impl AslModel {
+    /// A snapshot of the state (see [`AslState`]).
+    pub fn state(&self) -> AslState {
+        AslState {
+            time: self.time,
+            iteration: self.iteration,
+            history: self.history,
+            last_dt: self.last_dt,
+            fields: [
+                self.velocity.clone(),
+                self.velocity_old.clone(),
+                self.gauge.clone(),
+                self.gauge_old.clone(),
+                self.convection_old.clone(),
+            ],
+            scalars: [
+                self.phi.clone(),
+                self.phi_old.clone(),
+                self.lap_phi.clone(),
+                self.pressure.clone(),
+            ],
+            walls: [self.bottom_gauge.clone(), self.lid_gauge.clone()],
+            stress: self
+                .stress
+                .as_ref()
+                .map(|s| (s.stress().clone(), s.reverse_sweeps())),
+        }
+    }
+
+    /// Returns to a snapshot taken of this model (or of one with the same parameters). The
+    /// polymer force is recomputed from the stress at the next step.
+    ///
+    /// # Errors
+    /// [`AslError::InvalidParameter`] (name `state`) when the snapshot's arrays do not fit this
+    /// grid or it has a stress where the model has none (or the reverse); the model is then
+    /// unchanged.
+    pub fn restore(&mut self, state: &AslState) -> Result<(), AslError> {
+        let fits = state.fields[0].x.shape() == self.velocity.x.shape()
+            && state.scalars[0].shape() == self.phi.shape()
+            && state.walls[0][0].len() == self.bottom_gauge[0].len()
+            && match (&state.stress, &self.stress) {
+                (Some((t, _)), Some(s)) => t.shape() == s.stress().shape(),
+                (None, None) => true,
+                _ => false,
+            };
+        if !fits {
+            return Err(AslError::InvalidParameter {
+                name: "state",
+                reason: "the snapshot was taken of a model with another grid or mucus".into(),
+            });
+        }
+        self.time = state.time;
+        self.iteration = state.iteration;
+        self.history = state.history;
+        self.last_dt = state.last_dt;
+        let [v, vo, a, ao, c] = &state.fields;
+        self.velocity.copy_from(v);
+        self.velocity_old.copy_from(vo);
+        self.gauge.copy_from(a);
+        self.gauge_old.copy_from(ao);
+        self.convection_old.copy_from(c);
+        let [p, po, l, pr] = &state.scalars;
+        self.phi.copy_from(p);
+        self.phi_old.copy_from(po);
+        self.lap_phi.copy_from(l);
+        self.pressure.copy_from(pr);
+        self.bottom_gauge.clone_from(&state.walls[0]);
+        self.lid_gauge.clone_from(&state.walls[1]);
+        if let (Some((t, reverse)), Some(s)) = (&state.stress, self.stress.as_mut()) {
+            s.stress_mut().clone_from(t);
+            s.set_reverse_sweeps(*reverse);
+        }
+        self.polymer_force_valid = false;
+        Ok(())
+    }
+
     /// Builds the model at rest at t = 0.
     pub fn new(params: AslParameters) -> Result<Self, AslError> {
         params.validate()?;

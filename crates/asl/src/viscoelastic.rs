@@ -571,6 +571,14 @@ impl ViscoelasticStress {
     pub fn stress_mut(&mut self) -> &mut SymmetricTensorField {
         &mut self.stress
     }
+    /// Whether the next step sweeps the dimensions in reverse order (Strang alternation; part
+    /// of the state).
+    pub(crate) fn reverse_sweeps(&self) -> bool {
+        self.reverse_sweeps
+    }
+    pub(crate) fn set_reverse_sweeps(&mut self, v: bool) {
+        self.reverse_sweeps = v;
+    }
     /// Index along x of the first mucus cell on the full grid.
     pub fn offset(&self) -> usize {
         self.offset
