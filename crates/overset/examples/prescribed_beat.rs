@@ -52,7 +52,12 @@ fn main() {
     p.numerics.cfl_limit = 1e12;
     let bg = Simulation::new(p).expect("background");
     let rule = OverlapRule::new(bg.model().grid(), A, Interpolation::Trilinear);
-    let params = CiliumGridParameters::sized([8, 12, 56], A, rule.outer_radius);
+    let mut params = CiliumGridParameters::sized([8, 12, 56], A, rule.outer_radius);
+    // `--plain`: the grid without its wall fit (where it cuts the wall, the solver refuses).
+    if !std::env::args().any(|a| a == "--plain") {
+        params.base_collar = 2e-6;
+        params.clip_at_wall = true;
+    }
     let mut overset =
         QuasiSteadyOverset::new(bg, params, rule.hole_radius, OversetSettings::default())
             .expect("overset solver");

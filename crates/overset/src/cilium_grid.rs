@@ -44,6 +44,19 @@ pub struct CiliumGridParameters {
     pub radius: f64,
     /// Outer radius `R_o` \[m\] (rule: [`OverlapRule`]).
     pub outer_radius: f64,
+    /// Arc length \[m\] of the base collar (default `0`: none). Over the collar the sections
+    /// turn from the wall plane at the base into the normal sections at this arc length (their
+    /// normal blends linearly from the wall normal to the tangent), so that a cilium that leaves
+    /// the wall tilted does not cut it with its first sections. A tilt alpha needs about
+    /// `R_o alpha / cos(alpha)`.
+    #[serde(default)]
+    pub base_collar: f64,
+    /// Shorten the radial lines that would cross the wall to end on it (default `false`: the
+    /// grid must stay above the wall, [`OversetError::WallCut`]). The outer values there come
+    /// from the background, whose no-slip wall they reach; a line may not be shortened below
+    /// `a + (R_o - a) / 4`, which is still a [`OversetError::WallCut`].
+    #[serde(default)]
+    pub clip_at_wall: bool,
 }
 
 /// The rule that sizes a cilium grid's overlap with the background grid.
@@ -106,7 +119,29 @@ impl CiliumGridParameters {
             cap_cells: cells[1].div_ceil(4),
             radius,
             outer_radius,
+            base_collar: 0.0,
+            clip_at_wall: false,
         }
+    }
+
+    /// Outer radius \[m\] of the radial line from `x` along the unit vector `e`: `R_o`, or
+    /// with [`CiliumGridParameters::clip_at_wall`] the distance to the wall where the line
+    /// meets it sooner, but not less than `a + (R_o - a) / 4`.
+    pub fn line_outer_radius(&self, x: &V3, e: &V3) -> f64 {
+        let outer = self.outer_radius;
+        if !self.clip_at_wall || e.x >= 0.0 {
+            return outer;
+        }
+        let floor = self.radius + 0.25 * (outer - self.radius);
+        (x.x / -e.x).clamp(floor, outer)
+    }
+
+    /// Radius \[m\] of radial station `i` on a line of outer radius `outer`.
+    fn station_on(&self, i: usize, outer: f64) -> f64 {
+        if i == self.radial_cells {
+            return outer;
+        }
+        self.radius * (outer / self.radius).powf(i as f64 / self.radial_cells as f64)
     }
 
     /// Logical cells `[n_r, n_θ, n_s + n_cap]`.
@@ -320,6 +355,11 @@ impl CiliumGrid {
         } else {
             (d.norm(), k as f64 + u, d - t * along)
         };
+        // The outer radius of the radial line through p (shorter where it is clipped at the
+        // wall). Within a base collar the sections are not normal to the centreline; there the
+        // logical coordinates found by the normal projection are first-order accurate only.
+        let line = if radius > 0.0 { d / radius } else { t };
+        let outer = self.params.line_outer_radius(&x, &line);
         if radius > outer {
             return None;
         }
@@ -452,7 +492,6 @@ impl CiliumGrid {
 fn vertices(params: &CiliumGridParameters, c: &SampledCentreline) -> Vec<V3> {
     let [nr, nt, nk] = params.cells();
     let ns = params.axial_cells;
-    let r: Vec<f64> = (0..=nr).map(|i| params.radial_station(i)).collect();
     let angle: Vec<(f64, f64)> = (0..nt)
         .map(|j| (2.0 * PI * j as f64 / nt as f64).sin_cos())
         .collect();
@@ -465,23 +504,37 @@ fn vertices(params: &CiliumGridParameters, c: &SampledCentreline) -> Vec<V3> {
         let b = wall(c.b[0]);
         (b - n0 * n0.dot(&b)).normalize()
     };
+    // Section basis (N', B') of section k: the frame, turned over the base collar.
+    let basis = |k: usize| -> (V3, V3) {
+        let collar = params.base_collar;
+        if collar > 0.0 && c.s[k] < collar {
+            let beta = c.s[k] / collar;
+            let axis = (V3::x() * (1.0 - beta) + c.t[k] * beta).normalize();
+            let turn = nalgebra::Rotation3::rotation_between(&c.t[k], &axis)
+                .unwrap_or_else(nalgebra::Rotation3::identity);
+            (turn * c.n[k], turn * c.b[k])
+        } else if k == 0 {
+            (n0, b0)
+        } else {
+            (c.n[k], c.b[k])
+        }
+    };
     let mut out = Vec::with_capacity((nr + 1) * nt * (nk + 1));
     for k in 0..=nk {
+        let (n, b) = basis(k.min(ns));
         for &(sin, cos) in &angle {
-            for &ri in &r {
-                let p = if k == 0 {
-                    c.x[0] + (n0 * cos + b0 * sin) * ri
-                } else if k <= ns {
-                    c.x[k] + (c.n[k] * cos + c.b[k] * sin) * ri
-                } else if k == nk {
-                    c.x[ns] + c.t[ns] * ri
-                } else {
-                    let (sp, cp) =
-                        (FRAC_PI_2 * (k - ns) as f64 / params.cap_cells as f64).sin_cos();
-                    let er = c.n[ns] * cos + c.b[ns] * sin;
-                    c.x[ns] + (c.t[ns] * sp + er * cp) * ri
-                };
-                out.push(p);
+            let (origin, e) = if k <= ns {
+                (c.x[k], n * cos + b * sin)
+            } else if k == nk {
+                (c.x[ns], c.t[ns])
+            } else {
+                let (sp, cp) = (FRAC_PI_2 * (k - ns) as f64 / params.cap_cells as f64).sin_cos();
+                let er = c.n[ns] * cos + c.b[ns] * sin;
+                (c.x[ns], c.t[ns] * sp + er * cp)
+            };
+            let outer = params.line_outer_radius(&origin, &e);
+            for i in 0..=nr {
+                out.push(origin + e * params.station_on(i, outer));
             }
         }
     }
