@@ -83,10 +83,10 @@ pub struct OversetSolution {
     pub stokes_iterations: usize,
 }
 
-/// One cilium's grid, operator, solution and boundary classification.
+/// One cilium's operator, solution and boundary classification (its grid is
+/// `QuasiSteadyOverset::grids` at the same index).
 #[derive(Debug)]
 struct Body {
-    grid: CiliumGrid,
     operator: StokesOperator,
     state: StokesState,
     /// Boundary velocities in the order of the operator's boundary faces.
@@ -95,6 +95,8 @@ struct Body {
     outer: Vec<usize>,
     /// Membrane faces in the order `k * n_theta + j` of [`CiliumGrid::lump_on_nodes`].
     membrane: Vec<usize>,
+    /// The body force of the steady solves (none), kept for its allocation.
+    no_force: Vec<V3>,
 }
 
 /// The quasi-steady overset solver of cilia in a background liquid (module documentation).
@@ -106,6 +108,7 @@ pub struct QuasiSteadyOverset {
     hole_radius: f64,
     settings: OversetSettings,
     viscosity: f64,
+    grids: Vec<CiliumGrid>,
     bodies: Vec<Body>,
 }
 
@@ -148,6 +151,7 @@ impl QuasiSteadyOverset {
             hole_radius,
             settings,
             viscosity,
+            grids: Vec::new(),
             bodies: Vec::new(),
         })
     }
@@ -159,7 +163,7 @@ impl QuasiSteadyOverset {
 
     /// The cilium grids of the last solve.
     pub fn grids(&self) -> impl Iterator<Item = &CiliumGrid> {
-        self.bodies.iter().map(|b| &b.grid)
+        self.grids.iter()
     }
 
     /// The flow of the cilia `cilia` (base to tip nodes, positions and velocities) at time
@@ -186,7 +190,7 @@ impl QuasiSteadyOverset {
         check_overlap(&grids, Some([g.length_y(), g.length_z()]))?;
         let nr = params.radial_cells;
         self.bodies = grids
-            .into_par_iter()
+            .par_iter()
             .map(|grid| {
                 let operator = StokesOperator::new(grid.grid(), 0.0, mu);
                 let faces = operator.boundary_faces();
@@ -207,17 +211,18 @@ impl QuasiSteadyOverset {
                 }
                 let cells = grid.grid().cell_count();
                 Body {
-                    grid,
                     operator,
                     state: StokesState::zeros(cells),
                     ub,
                     outer,
                     membrane,
+                    no_force: vec![V3::zeros(); cells],
                 }
             })
             .collect();
-        let grids: Vec<CiliumGrid> = self.bodies.iter().map(|b| b.grid.clone()).collect();
-        let holes = cut_holes(&g, &grids, self.hole_radius);
+        self.grids = grids;
+        let grids = &self.grids;
+        let holes = cut_holes(&g, grids, self.hole_radius);
         let speed = cilia
             .iter()
             .flat_map(|c| c.velocities.iter())
@@ -273,14 +278,15 @@ impl QuasiSteadyOverset {
             let results: Vec<Result<usize, OversetError>> = self
                 .bodies
                 .par_iter_mut()
-                .map(|b| {
+                .zip(grids.par_iter())
+                .map(|(b, grid)| {
                     let faces = b.operator.boundary_faces();
                     for &o in &b.outer {
                         b.ub[o] = interpolator.velocity(velocity, faces[o].centre, &wall)?;
                     }
                     b.operator
                         .solve(
-                            &vec![V3::zeros(); b.state.velocity.len()],
+                            &b.no_force,
                             &mut b.ub,
                             &b.outer,
                             &mut b.state,
@@ -289,7 +295,7 @@ impl QuasiSteadyOverset {
                         )
                         .ok_or(OversetError::NotConverged {
                             solver: "cilium-grid Stokes GMRES",
-                            cilium: Some(b.grid.cilium()),
+                            cilium: Some(grid.cilium()),
                             time,
                             iterations: settings.stokes_max_iterations,
                             residual: f64::NAN,
@@ -307,7 +313,7 @@ impl QuasiSteadyOverset {
                     [comp(0), comp(1), comp(2)]
                 })
                 .collect();
-            let next = hole_velocities(&holes, &grids, &fluid);
+            let next = hole_velocities(&holes, grids, &fluid);
             let residual: Vec<f64> = next.iter().zip(&values).map(|(n, h)| n.value - h).collect();
             change = residual.iter().fold(0.0_f64, |m, r| m.max(r.abs())) / speed;
             if !residual_old.is_empty() {
@@ -330,7 +336,8 @@ impl QuasiSteadyOverset {
                 let (node_forces, power) = self
                     .bodies
                     .par_iter()
-                    .map(|b| {
+                    .zip(grids.par_iter())
+                    .map(|(b, grid)| {
                         // Membrane faces of zero area (none on today's grids) carry no force.
                         let present: Vec<usize> = b
                             .membrane
@@ -340,7 +347,7 @@ impl QuasiSteadyOverset {
                             .collect();
                         let computed =
                             b.operator
-                                .face_forces(&b.state, &b.ub, &present, b.grid.grid());
+                                .face_forces(&b.state, &b.ub, &present, grid.grid());
                         let mut forces = vec![V3::zeros(); b.membrane.len()];
                         let mut power = 0.0;
                         let mut next = computed.iter().zip(&present);
@@ -351,7 +358,7 @@ impl QuasiSteadyOverset {
                                 power -= f.dot(&b.ub[m]);
                             }
                         }
-                        (b.grid.lump_on_nodes(&forces), power)
+                        (grid.lump_on_nodes(&forces), power)
                     })
                     .unzip();
                 return Ok(OversetSolution {

@@ -162,16 +162,8 @@ fn overset(n: usize, kind: Interpolation) -> Outcome {
     bg.model_mut().set_body_force_field(Some(f));
 
     let cells = sphere_cells(n);
-    let grid: HexGrid = sphere_grid(centre(), A, R_OUT, cells);
-    let op = StokesOperator::new(&grid, 0.0, MU);
-    let faces = op.boundary_faces().to_vec();
-    let outer: Vec<usize> = (0..faces.len())
-        .filter(|&b| faces[b].face.1[0] == cells[0])
-        .collect();
-    let inner: Vec<usize> = (0..faces.len())
-        .filter(|&b| faces[b].face.1[0] == 0)
-        .collect();
-    let f_cells: Vec<V3> = grid.centres().iter().map(force).collect();
+    let sphere = SphereGrid::new(n);
+    let (grid, faces) = (&sphere.grid, &sphere.faces);
     let mut state = StokesState::zeros(grid.cell_count());
     let interp = BackgroundInterpolator::new(&g, kind);
     let wall = [
@@ -271,8 +263,7 @@ fn overset(n: usize, kind: Interpolation) -> Outcome {
                 }
             })
             .collect();
-        op.solve(&f_cells, &mut ub, &outer, &mut state, 1e-11, 3000)
-            .expect("sphere-grid GMRES converges");
+        sphere.solve(&mut ub, &mut state);
         let change = state
             .velocity
             .iter()
@@ -283,13 +274,7 @@ fn overset(n: usize, kind: Interpolation) -> Outcome {
         if change < 1e-7 * 1e-6 {
             // Final torque and errors with the converged boundary data.
             let u_ref = 1e-6;
-            let sphere_error = state
-                .velocity
-                .iter()
-                .zip(grid.centres())
-                .map(|(v, x)| (v - exact(x)).norm())
-                .fold(0.0, f64::max)
-                / u_ref;
+            let sphere_error = sphere.velocity_error(&state);
             let v = bg.model().velocity();
             let mut background_error: f64 = 0.0;
             for i in 0..n {
@@ -308,17 +293,10 @@ fn overset(n: usize, kind: Interpolation) -> Outcome {
                     }
                 }
             }
-            let forces = op.face_forces(&state, &ub, &inner, &grid);
-            let torque: f64 = inner
-                .iter()
-                .zip(&forces)
-                .map(|(&b, f)| (faces[b].centre - centre()).cross(f)[0])
-                .sum();
-            let t = torque_exact();
             return Outcome {
                 sphere_error,
                 background_error: background_error / u_ref,
-                torque_error: (torque - t).abs() / t.abs(),
+                torque_error: sphere.torque_error(&state, &ub),
                 schwarz_iterations,
             };
         }
@@ -326,21 +304,78 @@ fn overset(n: usize, kind: Interpolation) -> Outcome {
     panic!("Schwarz iteration did not converge in {schwarz_iterations} iterations");
 }
 
+/// The sphere grid that goes with a background of `n^3` cells, its operator and boundary
+/// faces, and the body force at its cell centres.
+struct SphereGrid {
+    grid: HexGrid,
+    op: StokesOperator,
+    faces: Vec<metachron_overset::BoundaryFace>,
+    /// Outer faces (values from outside) and the faces on the sphere.
+    outer: Vec<usize>,
+    inner: Vec<usize>,
+    force: Vec<V3>,
+}
+
+impl SphereGrid {
+    fn new(n: usize) -> Self {
+        let cells = sphere_cells(n);
+        let grid = sphere_grid(centre(), A, R_OUT, cells);
+        let op = StokesOperator::new(&grid, 0.0, MU);
+        let faces = op.boundary_faces().to_vec();
+        let on = |i: usize| -> Vec<usize> {
+            (0..faces.len())
+                .filter(|&b| faces[b].face.1[0] == i)
+                .collect()
+        };
+        let (outer, inner) = (on(cells[0]), on(0));
+        let force = grid.centres().iter().map(force).collect();
+        Self {
+            grid,
+            op,
+            faces,
+            outer,
+            inner,
+            force,
+        }
+    }
+
+    /// Solves with the boundary velocities `ub` (the outer ones corrected to zero net flux).
+    fn solve(&self, ub: &mut [V3], state: &mut StokesState) {
+        self.op
+            .solve(&self.force, ub, &self.outer, state, 1e-11, 3000)
+            .expect("sphere-grid GMRES converges");
+    }
+
+    /// Largest velocity error at the cell centres, of 1 um/s.
+    fn velocity_error(&self, state: &StokesState) -> f64 {
+        state
+            .velocity
+            .iter()
+            .zip(self.grid.centres())
+            .map(|(v, x)| (v - exact(x)).norm())
+            .fold(0.0, f64::max)
+            / 1e-6
+    }
+
+    /// Relative error of the liquid's torque on the sphere.
+    fn torque_error(&self, state: &StokesState, ub: &[V3]) -> f64 {
+        let forces = self.op.face_forces(state, ub, &self.inner, &self.grid);
+        let torque: f64 = self
+            .inner
+            .iter()
+            .zip(&forces)
+            .map(|(&b, f)| (self.faces[b].centre - centre()).cross(f)[0])
+            .sum();
+        (torque - torque_exact()).abs() / torque_exact().abs()
+    }
+}
+
 /// The same flow on the sphere grid alone, with the exact velocity on its outer boundary (the
 /// paper's single-grid comparison): (velocity error, torque error).
 fn single(n: usize) -> (f64, f64) {
-    let cells = sphere_cells(n);
-    let grid: HexGrid = sphere_grid(centre(), A, R_OUT, cells);
-    let op = StokesOperator::new(&grid, 0.0, MU);
-    let faces = op.boundary_faces().to_vec();
-    let outer: Vec<usize> = (0..faces.len())
-        .filter(|&b| faces[b].face.1[0] == cells[0])
-        .collect();
-    let inner: Vec<usize> = (0..faces.len())
-        .filter(|&b| faces[b].face.1[0] == 0)
-        .collect();
-    let f_cells: Vec<V3> = grid.centres().iter().map(force).collect();
-    let mut ub: Vec<V3> = faces
+    let sphere = SphereGrid::new(n);
+    let mut ub: Vec<V3> = sphere
+        .faces
         .iter()
         .map(|f| {
             if f.face.1[0] == 0 {
@@ -350,25 +385,11 @@ fn single(n: usize) -> (f64, f64) {
             }
         })
         .collect();
-    let mut state = StokesState::zeros(grid.cell_count());
-    op.solve(&f_cells, &mut ub, &outer, &mut state, 1e-11, 3000)
-        .expect("sphere-grid GMRES converges");
-    let error = state
-        .velocity
-        .iter()
-        .zip(grid.centres())
-        .map(|(v, x)| (v - exact(x)).norm())
-        .fold(0.0, f64::max)
-        / 1e-6;
-    let forces = op.face_forces(&state, &ub, &inner, &grid);
-    let torque: f64 = inner
-        .iter()
-        .zip(&forces)
-        .map(|(&b, f)| (faces[b].centre - centre()).cross(f)[0])
-        .sum();
+    let mut state = StokesState::zeros(sphere.grid.cell_count());
+    sphere.solve(&mut ub, &mut state);
     (
-        error,
-        (torque - torque_exact()).abs() / torque_exact().abs(),
+        sphere.velocity_error(&state),
+        sphere.torque_error(&state, &ub),
     )
 }
 
