@@ -1,9 +1,13 @@
 //! The observed beat (Fulford & Blake 1986, renormalised to 7 um) prescribed to one cilium
-//! in the periciliary liquid, at instants of the cycle: the hydrodynamic force of the
+//! in the periciliary liquid, at 12 instants of the cycle: the hydrodynamic force of the
 //! quasi-steady overset solver against the regularized Stokeslets with wall images and
-//! resistive-force theory, for the same node positions and velocities (14 Hz). Where the
-//! cilium's grid would cut the wall (the recovery stroke sweeps low), the overset solver
-//! stops with `WallCut` and the example says where.
+//! resistive-force theory, for the same node positions and velocities (14 Hz). The cilium
+//! grid has its wall fit (a base collar of 2 um, radial lines clipped at the wall); with
+//! `--plain` it has none, and where it would cut the wall (the recovery stroke sweeps low) the
+//! overset solver stops with `WallCut` and the example says where. Where the solver stops
+//! for another reason (a fold where the cilium bends tighter than the outer radius), the
+//! example prints the error. The last columns are the background's GMRES iterations in the
+//! last Schwarz iteration and the wall time of the instant.
 //!
 //!     cargo run --release -p metachron-overset --example prescribed_beat
 
@@ -54,10 +58,9 @@ fn main() {
     let rule = OverlapRule::new(bg.model().grid(), A, Interpolation::Trilinear);
     let mut params = CiliumGridParameters::sized([8, 12, 56], A, rule.outer_radius);
     // `--plain`: the grid without its wall fit (where it cuts the wall, the solver refuses).
-    if !std::env::args().any(|a| a == "--plain") {
-        params.base_collar = 2e-6;
-        params.clip_at_wall = true;
-    }
+    let fit = !std::env::args().any(|a| a == "--plain");
+    params.base_collar = if fit { 2e-6 } else { 0.0 };
+    params.clip_at_wall = fit;
     let mut overset =
         QuasiSteadyOverset::new(bg, params, rule.hole_radius, OversetSettings::default())
             .expect("overset solver");
@@ -75,7 +78,7 @@ fn main() {
         rule.outer_radius * 1e6
     );
     println!(
-        "phase/2pi | lowest node above 1 um [um] | F_y overset [pN] | F_y Stokeslets [pN] | F_y RFT [pN] | Schwarz | s"
+        "phase/2pi | lowest node above 1 um [um] | F_y overset [pN] | F_y Stokeslets [pN] | F_y RFT [pN] | Schwarz | background GMRES | s"
     );
     let samples = 12;
     for n in 0..samples {
@@ -107,12 +110,14 @@ fn main() {
                     s.node_forces[0].iter().map(|f| f[1]).sum::<f64>() * 1e12
                 ),
                 s.schwarz_iterations.to_string(),
+                overset.background().last_interface_iterations().to_string(),
             ),
             Err(OversetError::WallCut { arc_length, .. }) => (
                 format!("wall cut at s = {:.2} um", arc_length * 1e6),
                 "-".into(),
+                "-".into(),
             ),
-            Err(e) => (format!("error: {e}"), "-".into()),
+            Err(e) => (format!("error: {e}"), "-".into(), "-".into()),
         };
         let mut loads = vec![CiliumLoads::zeros(NODES)];
         stokeslets
@@ -127,13 +132,14 @@ fn main() {
         rft.evaluate(0.0, &r, &v, &mut rl).expect("RFT");
         let fr: f64 = rl.force.iter().map(|f| f[1]).sum();
         println!(
-            "{:>9.3} | {:>27.2} | {:>16} | {:>19.3} | {:>12.3} | {:>7} | {:.1}",
+            "{:>9.3} | {:>27.2} | {:>16} | {:>19.3} | {:>12.3} | {:>7} | {:>16} | {:.1}",
             n as f64 / samples as f64,
             low * 1e6,
             resolved.0,
             fs * 1e12,
             fr * 1e12,
             resolved.1,
+            resolved.2,
             t0.elapsed().as_secs_f64()
         );
     }
