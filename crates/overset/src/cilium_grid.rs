@@ -209,6 +209,12 @@ pub struct CiliumGrid {
     cilium: usize,
     time: f64,
     centreline: SampledCentreline,
+    /// Basis `(N', B')` of the plane of each section `0..=n_s` (the wall plane at the base,
+    /// turned over the collar, the normal plane of the frame beyond).
+    sections: Vec<(V3, V3)>,
+    /// Sections `0..turned` do not lie in the normal planes of the centreline: the first
+    /// section beyond the collar, at least 1 (section 0 lies in the wall plane).
+    turned: usize,
     grid: HexGrid,
 }
 
@@ -223,12 +229,19 @@ impl CiliumGrid {
     ) -> Result<Self, OversetError> {
         params.validate()?;
         let centreline = SampledCentreline::sample(input, params.axial_cells, cilium, time)?;
-        let grid = HexGrid::new(params.cells(), vertices(&params, &centreline));
+        let sections = section_bases(&params, &centreline);
+        let grid = HexGrid::new(params.cells(), vertices(&params, &centreline, &sections));
+        let turned = centreline
+            .s
+            .partition_point(|&s| s < params.base_collar)
+            .clamp(1, params.axial_cells);
         let out = Self {
             params,
             cilium,
             time,
             centreline,
+            sections,
+            turned,
             grid,
         };
         out.check()?;
@@ -306,8 +319,16 @@ impl CiliumGrid {
     /// Logical coordinates of the point `p` \[m\] in this grid: fractional vertex indices
     /// `[ξ_r, ξ_θ, ξ_s]` (cell `(i, j, k)` spans `[i, i+1] x [j, j+1] x [k, k+1]`), and the
     /// distance from the centreline (from the tip in the cap). `None` when `p` is farther than
-    /// the outer radius. The point is projected on the nearest centreline segment; the frame is
-    /// interpolated linearly between its sections.
+    /// the outer radius (of its radial line, where that is clipped at the wall) or below the
+    /// base section.
+    ///
+    /// Beyond the turned sections at the base (the first segment, and a base collar) the point
+    /// is projected on the nearest centreline segment and the frame is interpolated linearly
+    /// between its sections. Over the turned sections, whose planes are not normal to the
+    /// centreline (the base section lies in the wall), the point is placed between the planes of
+    /// two sections: `u` solves `(p - X(u)) . A(u) = 0` with `X` and the plane normal `A`
+    /// interpolated linearly, and the angle is measured in the interpolated section basis. Both
+    /// agree with the grid's cells to second order in the spacing.
     pub fn locate(&self, p: &V3) -> Option<LogicalPoint> {
         let c = &self.centreline;
         let ns = self.params.axial_cells;
@@ -323,16 +344,24 @@ impl CiliumGrid {
         if best_d2.sqrt() > outer + c.length() / ns as f64 {
             return None;
         }
+        let turned = self.turned;
+        if (p - c.x[turned]).dot(&self.section_normal(turned)) < 0.0 {
+            return self.locate_turned(p);
+        }
         let project = |k: usize| {
             let e = c.x[k + 1] - c.x[k];
             let u = ((p - c.x[k]).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
             (k, u, (p - (c.x[k] + e * u)).norm())
         };
-        let (k, u, _) = [best.saturating_sub(1), best.min(ns - 1)]
-            .into_iter()
-            .map(project)
-            .min_by(|a, b| a.2.total_cmp(&b.2))
-            .expect("two candidates");
+        let first = turned.min(ns - 1);
+        let (k, u, _) = [
+            best.saturating_sub(1).max(first),
+            best.min(ns - 1).max(first),
+        ]
+        .into_iter()
+        .map(project)
+        .min_by(|a, b| a.2.total_cmp(&b.2))
+        .expect("two candidates");
         let lerp = |v: &[V3]| v[k] * (1.0 - u) + v[k + 1] * u;
         let t = lerp(&c.t).normalize();
         let n = {
@@ -343,27 +372,103 @@ impl CiliumGrid {
         let x = c.x[k] + (c.x[k + 1] - c.x[k]) * u;
         let d = p - x;
         let along = d.dot(&t);
-        let (radius, xi_s, d_perp) = if k == ns - 1 && u >= 1.0 && along > 0.0 {
+        let (xi_s, d_perp) = if k == ns - 1 && u >= 1.0 && along > 0.0 {
             // Beyond the tip: spherical coordinates about it.
             let perp = d - t * along;
             let psi = along.atan2(perp.norm());
             (
-                d.norm(),
                 ns as f64 + psi / FRAC_PI_2 * self.params.cap_cells as f64,
                 perp,
             )
         } else {
-            (d.norm(), k as f64 + u, d - t * along)
+            (k as f64 + u, d - t * along)
         };
+        self.logical(&x, &d, &d_perp, (&n, &b), xi_s, k + usize::from(u > 0.5))
+    }
+
+    /// The normal of the plane of section `k`.
+    fn section_normal(&self, k: usize) -> V3 {
+        let (n, b) = self.sections[k];
+        n.cross(&b)
+    }
+
+    /// [`CiliumGrid::locate`] over the turned sections `0..=turned`.
+    fn locate_turned(&self, p: &V3) -> Option<LogicalPoint> {
+        let c = &self.centreline;
+        let g = |k: usize| (p - c.x[k]).dot(&self.section_normal(k));
+        let mut g_lo = g(0);
+        if g_lo < 0.0 {
+            return None;
+        }
+        // The segment between whose section planes p lies, nearest to the centreline.
+        let mut found: Option<(usize, f64, f64)> = None;
+        for k in 0..self.turned {
+            let g_hi = g(k + 1);
+            if g_lo >= 0.0 && g_hi < 0.0 {
+                let (a0, a1) = (self.section_normal(k), self.section_normal(k + 1));
+                let e = c.x[k + 1] - c.x[k];
+                let d0 = p - c.x[k];
+                // f(u) = (d0 - u e) . ((1 - u) a0 + u a1) = g_lo + q1 u + q2 u^2, f(1) = g_hi.
+                let q2 = -e.dot(&(a1 - a0));
+                let q1 = d0.dot(&(a1 - a0)) - e.dot(&a0);
+                let u = if q2.abs() <= 1e-12 * q1.abs() {
+                    -g_lo / q1
+                } else {
+                    let disc = (q1 * q1 - 4.0 * q2 * g_lo).max(0.0).sqrt();
+                    let q = -0.5 * (q1 + q1.signum() * disc);
+                    let roots = [q / q2, if q != 0.0 { g_lo / q } else { f64::NAN }];
+                    roots
+                        .into_iter()
+                        .filter(|r| r.is_finite())
+                        .min_by(|a, b| {
+                            let off = |r: f64| (r - r.clamp(0.0, 1.0)).abs();
+                            off(*a).total_cmp(&off(*b))
+                        })
+                        .unwrap_or(0.0)
+                }
+                .clamp(0.0, 1.0);
+                let radius = (p - (c.x[k] + e * u)).norm();
+                if found.is_none_or(|f| radius < f.2) {
+                    found = Some((k, u, radius));
+                }
+            }
+            g_lo = g_hi;
+        }
+        let (k, u, _) = found?;
+        let x = c.x[k] + (c.x[k + 1] - c.x[k]) * u;
+        let (n0, b0) = self.sections[k];
+        let (n1, b1) = self.sections[k + 1];
+        let n = n0 * (1.0 - u) + n1 * u;
+        let b = b0 * (1.0 - u) + b1 * u;
+        let d = p - x;
+        self.logical(&x, &d, &d, (&n, &b), k as f64 + u, k + usize::from(u > 0.5))
+    }
+
+    /// The logical point `x + d` (`x` on the centreline, `d_perp` the part of `d` in the
+    /// section plane of basis `(n, b)`), at `xi_s` along the grid; `None` beyond the outer
+    /// radius of its radial line.
+    fn logical(
+        &self,
+        x: &V3,
+        d: &V3,
+        d_perp: &V3,
+        (n, b): (&V3, &V3),
+        xi_s: f64,
+        section: usize,
+    ) -> Option<LogicalPoint> {
+        let radius = d.norm();
         // The outer radius of the radial line through p (shorter where it is clipped at the
-        // wall). Within a base collar the sections are not normal to the centreline; there the
-        // logical coordinates found by the normal projection are first-order accurate only.
-        let line = if radius > 0.0 { d / radius } else { t };
-        let outer = self.params.line_outer_radius(&x, &line);
+        // wall).
+        let line = if radius > 0.0 {
+            d / radius
+        } else {
+            n.cross(b).normalize()
+        };
+        let outer = self.params.line_outer_radius(x, &line);
         if radius > outer {
             return None;
         }
-        let theta = d_perp.dot(&b).atan2(d_perp.dot(&n)).rem_euclid(2.0 * PI);
+        let theta = d_perp.dot(b).atan2(d_perp.dot(n)).rem_euclid(2.0 * PI);
         let a = self.params.radius;
         let xi_r = self.params.radial_cells as f64 * (radius.max(a) / a).ln() / (outer / a).ln();
         Some(LogicalPoint {
@@ -373,7 +478,7 @@ impl CiliumGrid {
                 xi_s,
             ],
             radius,
-            section: k + usize::from(u > 0.5),
+            section,
         })
     }
 
@@ -488,37 +593,49 @@ impl CiliumGrid {
     }
 }
 
-/// The vertices of eq. 11 with the tip cap, index [`HexGrid::vertex_index`].
-fn vertices(params: &CiliumGridParameters, c: &SampledCentreline) -> Vec<V3> {
-    let [nr, nt, nk] = params.cells();
-    let ns = params.axial_cells;
-    let angle: Vec<(f64, f64)> = (0..nt)
-        .map(|j| (2.0 * PI * j as f64 / nt as f64).sin_cos())
-        .collect();
-    // The base section lies in the wall plane x = 0 (its frame projected onto the wall), so
-    // that the grid's bottom face is the epithelium even when the spline's end tangent is a
-    // little off the wall normal.
+/// The basis `(N', B')` of the plane of each section `0..=n_s`. The base section lies in the
+/// wall plane x = 0 (its frame projected onto the wall), so that the grid's bottom face is the
+/// epithelium even when the spline's end tangent is a little off the wall normal; over a base
+/// collar the frame is turned so that the plane normal blends from the wall normal into the
+/// tangent; beyond it the sections are the normal planes of the frame.
+fn section_bases(params: &CiliumGridParameters, c: &SampledCentreline) -> Vec<(V3, V3)> {
     let wall = |v: V3| V3::new(0.0, v.y, v.z);
     let n0 = wall(c.n[0]).normalize();
     let b0 = {
         let b = wall(c.b[0]);
         (b - n0 * n0.dot(&b)).normalize()
     };
-    // Section basis (N', B') of section k: the frame, turned over the base collar.
-    let basis = |k: usize| -> (V3, V3) {
-        let collar = params.base_collar;
-        if collar > 0.0 && c.s[k] < collar {
-            let beta = c.s[k] / collar;
-            let axis = (V3::x() * (1.0 - beta) + c.t[k] * beta).normalize();
-            let turn = nalgebra::Rotation3::rotation_between(&c.t[k], &axis)
-                .unwrap_or_else(nalgebra::Rotation3::identity);
-            (turn * c.n[k], turn * c.b[k])
-        } else if k == 0 {
-            (n0, b0)
-        } else {
-            (c.n[k], c.b[k])
-        }
-    };
+    let collar = params.base_collar;
+    (0..=params.axial_cells)
+        .map(|k| {
+            if collar > 0.0 && c.s[k] < collar {
+                let beta = c.s[k] / collar;
+                let axis = (V3::x() * (1.0 - beta) + c.t[k] * beta).normalize();
+                let turn = nalgebra::Rotation3::rotation_between(&c.t[k], &axis)
+                    .unwrap_or_else(nalgebra::Rotation3::identity);
+                (turn * c.n[k], turn * c.b[k])
+            } else if k == 0 {
+                (n0, b0)
+            } else {
+                (c.n[k], c.b[k])
+            }
+        })
+        .collect()
+}
+
+/// The vertices of eq. 11 with the tip cap, index [`HexGrid::vertex_index`], on the section
+/// planes `sections` ([`section_bases`]).
+fn vertices(
+    params: &CiliumGridParameters,
+    c: &SampledCentreline,
+    sections: &[(V3, V3)],
+) -> Vec<V3> {
+    let [nr, nt, nk] = params.cells();
+    let ns = params.axial_cells;
+    let angle: Vec<(f64, f64)> = (0..nt)
+        .map(|j| (2.0 * PI * j as f64 / nt as f64).sin_cos())
+        .collect();
+    let basis = |k: usize| sections[k];
     let mut out = Vec::with_capacity((nr + 1) * nt * (nk + 1));
     for k in 0..=nk {
         let (n, b) = basis(k.min(ns));
