@@ -4,7 +4,9 @@ For each target/fmu/*.fmu:
   1. fmpy's validator (schema + semantic checks) reports no problems;
   2. fmpy.simulate_fmu runs it alone from its default experiment, with finite results;
   3. through fmpy's FMU2Slave: get an FMU state, step on, restore it (also through
-     serialize/deserialize) and step again: the outputs are bit-identical.
+     serialize/deserialize) and step again: the outputs are bit-identical (5 steps, then 10
+     from the state; 2 and 2 for an FMU whose first two steps take more than half a second,
+     such as the resolved liquid of Asl.fmu).
 Exits non-zero on the first failure, naming the FMU and the check.
 """
 
@@ -12,6 +14,7 @@ import glob
 import math
 import os
 import sys
+import time
 
 import fmpy
 from fmpy.fmi2 import FMU2Slave
@@ -34,7 +37,10 @@ def check_state_round_trip(fmu):
     # Perturb each input about its start value on its physical scale (a piconewton is a
     # large force on a cilium, a resistance is left alone).
     scale = {"N": 1e-13, "N.s/m": 0.0, "m": 0.0, "m/s": 1e-6}
-    inputs = [(v.valueReference, float(v.start), scale.get(md_unit(v), 0.1))
+    # The base node of a cilium (`cilium[i].v[1,a]`) is clamped (docs/interface.md): its
+    # velocity stays at its start value.
+    inputs = [(v.valueReference, float(v.start),
+               0.0 if ".v[1," in v.name else scale.get(md_unit(v), 0.1))
               for v in md.modelVariables if v.causality == "input" and v.type == "Real"]
     unzipdir = fmpy.extract(fmu)
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
@@ -56,18 +62,22 @@ def check_state_round_trip(fmu):
             rows.append(tuple(slave.getReal(outputs)))
         return rows
 
-    run(0.0, 5)
-    t0 = 5 * h
+    started = time.perf_counter()
+    run(0.0, 2)
+    slow = time.perf_counter() - started > 0.5
+    warm, n = (0, 2) if slow else (3, 10)
+    run(2 * h, warm)
+    t0 = (2 + warm) * h
     state = slave.getFMUstate()
-    first = run(t0, 10)
+    first = run(t0, n)
     slave.setFMUstate(state)
-    again = run(t0, 10)
+    again = run(t0, n)
     if first != again:
         fail(fmu, "restoring an FMU state and stepping again does not repeat the outputs")
     blob = slave.serializeFMUstate(state)
     restored = slave.deSerializeFMUstate(blob)
     slave.setFMUstate(restored)
-    if run(t0, 10) != first:
+    if run(t0, n) != first:
         fail(fmu, "restoring a serialized FMU state does not repeat the outputs")
     slave.freeFMUstate(state)
     slave.freeFMUstate(restored)

@@ -24,6 +24,14 @@
 //! 4. the membrane tractions are lumped on the interface nodes ([`crate::CiliumGrid::lump_on_nodes`]).
 //!
 //! The cilium grids are solved in parallel (rayon): within an iteration they decouple.
+//!
+//! **A solve depends on its inputs only**, and on the warm start: the background starts every
+//! solve from the state it had when the solver was made (at rest), and the Schwarz iteration
+//! starts from the hole values of the previous solve on the faces that are holes again
+//! ([`QuasiSteadyOverset::warm_start`]; zero elsewhere). Between nearby instants of a beat
+//! that cuts the Schwarz iterations; setting the warm start back
+//! ([`QuasiSteadyOverset::set_warm_start`]) repeats a solve bit for bit, which is what an FMU
+//! state needs.
 
 use crate::centreline::{CentrelineInput, V3};
 use crate::cilium_grid::{CiliumGrid, CiliumGridParameters, check_overlap};
@@ -31,8 +39,11 @@ use crate::error::OversetError;
 use crate::hole::{cut_holes, hole_velocities};
 use crate::interpolation::{BackgroundInterpolator, Interpolation, XBoundary};
 use crate::stokes::{StokesOperator, StokesState};
-use metachron_asl::{BottomBoundary, ImposedVelocity, Simulation, TopBoundary};
+use metachron_asl::{
+    AslState, BottomBoundary, Component, ImposedVelocity, Simulation, TopBoundary,
+};
 use rayon::prelude::*;
+use std::collections::HashMap;
 
 /// Tunables of [`QuasiSteadyOverset`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,7 +51,8 @@ pub struct OversetSettings {
     /// Background -> cilium-grid interpolation (default: trilinear, the paper's eq. 16).
     pub interpolation: Interpolation,
     /// The Schwarz iteration stops when no hole value changes by more than this fraction of
-    /// the largest node speed (default: `1e-6`).
+    /// the largest node speed or of the largest hole value of the first sweep, whichever is
+    /// larger (default: `1e-6`).
     pub schwarz_tolerance: f64,
     /// Largest number of Schwarz iterations (default: `60`).
     pub max_schwarz_iterations: usize,
@@ -76,8 +88,8 @@ pub struct OversetSolution {
     pub power: Vec<f64>,
     /// Schwarz iterations done.
     pub schwarz_iterations: usize,
-    /// Largest change of a hole value in the last iteration, relative to the largest node
-    /// speed.
+    /// Largest change of a hole value in the last iteration, relative to the scale of
+    /// [`OversetSettings::schwarz_tolerance`].
     pub last_change: f64,
     /// GMRES iterations of the cilium-grid solves, summed over the iterations and the cilia.
     pub stokes_iterations: usize,
@@ -103,6 +115,10 @@ struct Body {
 #[derive(Debug)]
 pub struct QuasiSteadyOverset {
     background: Simulation,
+    /// The background's state when the solver was made; every solve starts from it.
+    rest: AslState,
+    /// Hole values of the last converged solve (the warm start of the next).
+    warm: Vec<ImposedVelocity>,
     interpolator: BackgroundInterpolator,
     params: CiliumGridParameters,
     hole_radius: f64,
@@ -145,6 +161,8 @@ impl QuasiSteadyOverset {
         let interpolator =
             BackgroundInterpolator::new(background.model().grid(), settings.interpolation);
         Ok(Self {
+            rest: background.model().state(),
+            warm: Vec::new(),
             background,
             interpolator,
             params,
@@ -159,6 +177,35 @@ impl QuasiSteadyOverset {
     /// The background simulation (its velocity is the liquid's, after a solve).
     pub fn background(&self) -> &Simulation {
         &self.background
+    }
+
+    /// The hole values of the last converged solve: the warm start of the next one (empty
+    /// before the first solve).
+    pub fn warm_start(&self) -> &[ImposedVelocity] {
+        &self.warm
+    }
+
+    /// Sets the warm start of the next solve (as [`QuasiSteadyOverset::warm_start`] returned
+    /// it; an empty list starts from zero). Entries on faces that are no holes in the next
+    /// solve are ignored.
+    pub fn set_warm_start(&mut self, warm: Vec<ImposedVelocity>) {
+        self.warm = warm;
+    }
+
+    /// Volume flux \[m³/s\] along +y through a plane `y = const` of the background after a
+    /// solve: the volume integral of `v_y` over the patch divided by its length along y (in a
+    /// periodic, divergence-free flow the flux is the same through every plane; the mean over
+    /// the planes is what this returns).
+    pub fn flux_y(&self) -> f64 {
+        let model = self.background.model();
+        let g = model.grid();
+        let v = &model.velocity().y;
+        let mut sum = 0.0;
+        for i in 0..g.nx() {
+            let plane: f64 = v.plane(i).iter().sum();
+            sum += plane * g.dx(i);
+        }
+        sum * g.dz() / g.ny() as f64
     }
 
     /// The cilium grids of the last solve.
@@ -181,6 +228,10 @@ impl QuasiSteadyOverset {
     ) -> Result<OversetSolution, OversetError> {
         let params = self.params;
         let mu = self.viscosity;
+        self.background
+            .model_mut()
+            .restore(&self.rest)
+            .expect("the snapshot is of this background");
         let grids: Vec<CiliumGrid> = cilia
             .par_iter()
             .enumerate()
@@ -223,12 +274,11 @@ impl QuasiSteadyOverset {
         self.grids = grids;
         let grids = &self.grids;
         let holes = cut_holes(&g, grids, self.hole_radius);
-        let speed = cilia
+        let mut speed = cilia
             .iter()
             .flat_map(|c| c.velocities.iter())
             .map(|v| V3::from(*v).norm())
-            .fold(0.0, f64::max)
-            .max(f64::MIN_POSITIVE);
+            .fold(0.0, f64::max);
         let top = match self.background.model().parameters().top {
             TopBoundary::Lid { velocity } => [Some(velocity[0]), Some(velocity[1])],
             TopBoundary::AirShear { .. } => [None, None],
@@ -250,11 +300,21 @@ impl QuasiSteadyOverset {
         let dt = self.settings.background_step;
         let mut stokes_iterations = 0;
         let mut change = f64::INFINITY;
+        let mut best = f64::INFINITY;
         // The interface unknowns are the hole values h; one sweep maps them to G(h) (background
         // step, interpolation, cilium-grid solves, hole values of the new solutions), and the
         // iteration is h <- h + omega (G(h) - h) with Aitken's dynamic omega (Irons and Tuck
         // 1969; Kuettler and Wall 2008), starting from omega = 1.
-        let mut values: Vec<f64> = vec![0.0; holes.len()];
+        let key = |c: Component, index: [usize; 3]| (c as u8, index);
+        let warm: HashMap<(u8, [usize; 3]), f64> = self
+            .warm
+            .iter()
+            .map(|w| (key(w.component, w.index), w.value))
+            .collect();
+        let mut values: Vec<f64> = holes
+            .iter()
+            .map(|h| warm.get(&key(h.component, h.index)).copied().unwrap_or(0.0))
+            .collect();
         let mut residual_old: Vec<f64> = Vec::new();
         let mut omega: f64 = 1.0;
         for iteration in 1..=self.settings.max_schwarz_iterations {
@@ -315,7 +375,28 @@ impl QuasiSteadyOverset {
                 .collect();
             let next = hole_velocities(&holes, grids, &fluid);
             let residual: Vec<f64> = next.iter().zip(&values).map(|(n, h)| n.value - h).collect();
+            if iteration == 1 {
+                // The scale of the changes: the largest node speed, or where the cilia rest
+                // (a flow driven from the top), the largest hole value of the first sweep.
+                speed = next
+                    .iter()
+                    .map(|n| n.value.abs())
+                    .fold(speed, f64::max)
+                    .max(f64::MIN_POSITIVE);
+            }
             change = residual.iter().fold(0.0_f64, |m, r| m.max(r.abs())) / speed;
+            best = best.min(change);
+            // A sweep that grows the change a thousandfold past its best (or to NaN) is
+            // diverging: stop now rather than at the iteration limit with overflowed values.
+            if change.is_nan() || change > 1e3 * best.max(self.settings.schwarz_tolerance) {
+                return Err(OversetError::NotConverged {
+                    solver: "Schwarz iteration (diverging)",
+                    cilium: None,
+                    time,
+                    iterations: iteration,
+                    residual: change,
+                });
+            }
             if !residual_old.is_empty() {
                 let (mut num, mut den) = (0.0, 0.0);
                 for (r, r0) in residual.iter().zip(&residual_old) {
@@ -333,6 +414,15 @@ impl QuasiSteadyOverset {
                 .for_each(|(h, r)| *h += omega * r);
             residual_old = residual;
             if change < self.settings.schwarz_tolerance {
+                self.warm = holes
+                    .iter()
+                    .zip(&values)
+                    .map(|(h, &value)| ImposedVelocity {
+                        component: h.component,
+                        index: h.index,
+                        value,
+                    })
+                    .collect();
                 let (node_forces, power) = self
                     .bodies
                     .par_iter()
