@@ -61,9 +61,13 @@ fn main() {
     let fit = !std::env::args().any(|a| a == "--plain");
     params.base_collar = if fit { 2e-6 } else { 0.0 };
     params.clip_at_wall = fit;
+    // Near the wall (the recovery stroke) the Schwarz iteration needs more than the default 60.
+    let settings = OversetSettings {
+        max_schwarz_iterations: 150,
+        ..OversetSettings::default()
+    };
     let mut overset =
-        QuasiSteadyOverset::new(bg, params, rule.hole_radius, OversetSettings::default())
-            .expect("overset solver");
+        QuasiSteadyOverset::new(bg, params, rule.hole_radius, settings).expect("overset solver");
     let mut stokeslet_config = StokesletConfig::airway();
     stokeslet_config.periodic = Some(Periodicity {
         y: Some(PATCH),
