@@ -19,17 +19,47 @@ use crate::types::*;
 const COMPONENT_TAG: u64 = 0x6d65_7461_6368_726e; // "metachrn"
 const STATE_TAG: u64 = 0x6d65_7461_7374_6174; // "metastat"
 
+/// A number that differs between model types: with the tag it identifies the pointers of
+/// this FMU. Every metachron FMU has the same two leading fields (`repr(C)`), so a host that
+/// passes the instance or state of *another* metachron FMU (loaded in the same process) is
+/// told so instead of the value being read as the wrong type.
+fn type_key<M: FmuModel>() -> u64 {
+    use std::hash::{Hash, Hasher};
+    struct Fnv(u64);
+    impl Hasher for Fnv {
+        fn finish(&self) -> u64 {
+            self.0
+        }
+        fn write(&mut self, bytes: &[u8]) {
+            for b in bytes {
+                self.0 = (self.0 ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+    }
+    let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+    std::any::TypeId::of::<M>().hash(&mut h);
+    std::any::type_name::<M>().hash(&mut h);
+    h.finish()
+}
+
 /// What `fmi2Instantiate` returns: the instance plus the buffers the C API needs.
+#[repr(C)]
 struct Component<M: FmuModel> {
     tag: u64,
+    kind: u64,
     instance: Instance<M>,
     /// Strings returned by the last `fmi2GetString` / `fmi2GetStringStatus`.
     strings: Vec<CString>,
 }
 
 /// What `fmi2GetFMUstate` returns.
+#[repr(C)]
 struct SavedState<M: FmuModel> {
     tag: u64,
+    kind: u64,
+    /// GUID of the instance that made it: a state of another packaging of the same binary
+    /// (another configuration, another variable table) is refused.
+    guid: String,
     snapshot: Snapshot<M>,
     /// Serialized form, computed by `fmi2SerializedFMUstateSize`.
     bytes: Option<Vec<u8>>,
@@ -58,8 +88,9 @@ unsafe fn with_component<M: FmuModel>(
         return fmi2Status::fmi2Error;
     }
     let component = c.cast::<Component<M>>();
-    // SAFETY: non-null, and by the contract above points to a live Component<M>.
-    if unsafe { (*component).tag } != COMPONENT_TAG {
+    // SAFETY: non-null, and by the contract above points to a live component of a
+    // metachron FMU, whose two leading u64 fields are the same for every model (repr(C)).
+    if unsafe { (*component).tag != COMPONENT_TAG || (*component).kind != type_key::<M>() } {
         return fmi2Status::fmi2Error;
     }
     // SAFETY: as above; the environment does not call into one instance concurrently
@@ -207,6 +238,7 @@ pub unsafe fn instantiate<M: FmuModel>(
         match Instance::<M>::new(&resources, &guid, logger.clone()) {
             Ok(instance) => Box::into_raw(Box::new(Component {
                 tag: COMPONENT_TAG,
+                kind: type_key::<M>(),
                 instance,
                 strings: Vec::new(),
             }))
@@ -228,7 +260,7 @@ pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
     let component = c.cast::<Component<M>>();
     // SAFETY: by contract a live Component<M> created by Box::into_raw.
     unsafe {
-        if (*component).tag != COMPONENT_TAG {
+        if (*component).tag != COMPONENT_TAG || (*component).kind != type_key::<M>() {
             return;
         }
         (*component).tag = 0;
@@ -526,28 +558,48 @@ pub unsafe fn set_string<M: FmuModel>(
     }
 }
 
-/// Checks an `fmi2FMUstate` handle.
+/// Checks an `fmi2FMUstate` handle against the instance's GUID.
 ///
 /// # Safety
 /// `state` must be NULL or a live handle returned by [`get_fmu_state`] or
-/// [`deserialize_fmu_state`].
-unsafe fn saved<'a, M: FmuModel>(state: fmi2FMUstate) -> Result<&'a mut SavedState<M>, String> {
+/// [`deserialize_fmu_state`] of a metachron FMU.
+unsafe fn saved<'a, M: FmuModel>(
+    state: fmi2FMUstate,
+    guid: &str,
+) -> Result<&'a mut SavedState<M>, String> {
     if state.is_null() {
         return Err("FMUstate is NULL".to_owned());
     }
     let saved = state.cast::<SavedState<M>>();
-    // SAFETY: non-null; by contract a live SavedState<M>.
+    // SAFETY: non-null; by contract a live state of a metachron FMU, whose two leading u64
+    // fields are the same for every model (repr(C)); the rest is read only when they say
+    // it is a SavedState<M>.
     unsafe {
         if (*saved).tag != STATE_TAG {
-            return Err("FMUstate is not a state of this FMU (or was freed)".to_owned());
+            return Err("FMUstate is not a state of a metachron FMU (or was freed)".to_owned());
+        }
+        if (*saved).kind != type_key::<M>() {
+            return Err(
+                "FMUstate is a state of another FMU (another model loaded in this process)"
+                    .to_owned(),
+            );
+        }
+        if (*saved).guid != guid {
+            return Err(format!(
+                "FMUstate was taken from an FMU with GUID {}, not this one's {guid} (another \
+                 packaging of the same binary)",
+                (*saved).guid
+            ));
         }
         Ok(&mut *saved)
     }
 }
 
-fn new_state<M: FmuModel>(snapshot: Snapshot<M>) -> fmi2FMUstate {
+fn new_state<M: FmuModel>(snapshot: Snapshot<M>, guid: &str) -> fmi2FMUstate {
     Box::into_raw(Box::new(SavedState {
         tag: STATE_TAG,
+        kind: type_key::<M>(),
+        guid: guid.to_owned(),
         snapshot,
         bytes: None,
     }))
@@ -571,9 +623,9 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
                 Err(status) => return status,
             };
             if (*state).is_null() {
-                *state = new_state(snapshot);
+                *state = new_state(snapshot, comp.instance.guid());
             } else {
-                match saved::<M>(*state) {
+                match saved::<M>(*state, comp.instance.guid()) {
                     Ok(s) => {
                         s.snapshot = snapshot;
                         s.bytes = None;
@@ -594,9 +646,11 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
     const CALL: &str = "fmi2SetFMUstate";
     // SAFETY: contract of this function.
     unsafe {
-        with_component::<M>(c, CALL, |comp| match saved::<M>(state) {
-            Ok(s) => comp.instance.restore(&s.snapshot),
-            Err(m) => comp.instance.fail(CALL, &m),
+        with_component::<M>(c, CALL, |comp| {
+            match saved::<M>(state, comp.instance.guid()) {
+                Ok(s) => comp.instance.restore(&s.snapshot),
+                Err(m) => comp.instance.fail(CALL, &m),
+            }
         })
     }
 }
@@ -619,7 +673,7 @@ pub unsafe fn free_fmu_state<M: FmuModel>(
             if state.is_null() || (*state).is_null() {
                 return fmi2Status::fmi2OK;
             }
-            match saved::<M>(*state) {
+            match saved::<M>(*state, comp.instance.guid()) {
                 Ok(s) => {
                     s.tag = 0;
                     drop(Box::from_raw(s as *mut SavedState<M>));
@@ -648,7 +702,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
             if size.is_null() {
                 return comp.instance.fail(CALL, "argument 'size' is NULL");
             }
-            let s = match saved::<M>(state) {
+            let s = match saved::<M>(state, comp.instance.guid()) {
                 Ok(s) => s,
                 Err(m) => return comp.instance.fail(CALL, &m),
             };
@@ -679,7 +733,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     // SAFETY: contract of this function.
     unsafe {
         with_component::<M>(c, CALL, |comp| {
-            let s = match saved::<M>(state) {
+            let s = match saved::<M>(state, comp.instance.guid()) {
                 Ok(s) => s,
                 Err(m) => return comp.instance.fail(CALL, &m),
             };
@@ -737,9 +791,9 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
                 Err(status) => return status,
             };
             if (*state).is_null() {
-                *state = new_state(snapshot);
+                *state = new_state(snapshot, comp.instance.guid());
             } else {
-                match saved::<M>(*state) {
+                match saved::<M>(*state, comp.instance.guid()) {
                     Ok(s) => {
                         s.snapshot = snapshot;
                         s.bytes = None;

@@ -124,6 +124,22 @@ impl Call {
     }
 }
 
+/// The first bytes of a serialized FMU state (format version 1).
+pub const STATE_MAGIC: &[u8; 8] = b"MCFMUST1";
+
+/// FNV-1a over the bytes, then the length mixed in: the checksum of a serialized state. A
+/// change of any single byte always changes it (each step of FNV-1a is a bijection of the
+/// running value); other corruptions are missed with probability about 2^-64.
+pub fn checksum(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h = (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3);
+    }
+    h ^= bytes.len() as u64;
+    h = (h ^ (h >> 33)).wrapping_mul(0xff51_afd7_ed55_8ccd);
+    h ^ (h >> 33)
+}
+
 /// Everything that an FMU state saves: the model and the instance's own bookkeeping.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(bound = "M: FmuModel")]
@@ -134,6 +150,28 @@ pub struct Snapshot<M: FmuModel> {
     stop_time: Option<f64>,
     last_successful_time: f64,
     terminated: bool,
+}
+
+impl<M: FmuModel> Snapshot<M> {
+    /// What a state read from bytes must satisfy besides its checksum (a state written by
+    /// this build always does): not the fatal state, finite times.
+    fn check(&self) -> Result<(), String> {
+        if self.state == MachineState::Fatal {
+            return Err("it is in the fatal state".to_owned());
+        }
+        if !(self.time.is_finite() && self.last_successful_time.is_finite()) {
+            return Err(format!(
+                "time {} s, last successful time {} s: not finite",
+                self.time, self.last_successful_time
+            ));
+        }
+        if let Some(stop) = self.stop_time
+            && !stop.is_finite()
+        {
+            return Err(format!("stop time {stop} s is not finite"));
+        }
+        Ok(())
+    }
 }
 
 /// An FMU instance.
@@ -684,6 +722,12 @@ impl<M: FmuModel> Instance<M> {
             );
             return self.fail(CALL, &message);
         }
+        if !(t + h).is_finite() {
+            return self.fail(
+                CALL,
+                &format!("the step from {t:e} s by {h:e} s ends at an infinite time"),
+            );
+        }
         if let Some(stop) = self.stop_time
             && t + h > stop + tolerance
         {
@@ -754,21 +798,64 @@ impl<M: FmuModel> Instance<M> {
         fmi2Status::fmi2OK
     }
 
-    /// `fmi2SerializeFMUstate`: the GUID followed by the snapshot, in postcard format.
+    /// `fmi2SerializeFMUstate`: [`STATE_MAGIC`], the GUID and the snapshot in postcard
+    /// format, and a 64-bit checksum of the whole ([`checksum`]), so that a corrupted state
+    /// (a flipped bit, a truncated or extended file) is refused rather than restored.
     pub fn serialize(&mut self, snapshot: &Snapshot<M>) -> Result<Vec<u8>, fmi2Status> {
         const CALL: &str = "fmi2SerializeFMUstate";
         self.guard(Call::State(CALL))?;
-        postcard::to_allocvec(&(&self.guid, snapshot))
-            .map_err(|e| self.fail(CALL, &format!("cannot serialize the state: {e}")))
+        let bytes = STATE_MAGIC.to_vec();
+        match postcard::to_extend(&(&self.guid, snapshot), bytes) {
+            Ok(mut bytes) => {
+                let sum = checksum(&bytes);
+                bytes.extend_from_slice(&sum.to_le_bytes());
+                Ok(bytes)
+            }
+            Err(e) => Err(self.fail(CALL, &format!("cannot serialize the state: {e}"))),
+        }
     }
 
-    /// `fmi2DeSerializeFMUstate`: refuses bytes written by another model or build.
+    /// `fmi2DeSerializeFMUstate`: refuses bytes that are not a state of this build, or
+    /// whose checksum, GUID or content is wrong.
     pub fn deserialize(&mut self, bytes: &[u8]) -> Result<Snapshot<M>, fmi2Status> {
         const CALL: &str = "fmi2DeSerializeFMUstate";
         self.guard(Call::State(CALL))?;
-        match postcard::from_bytes::<(String, Snapshot<M>)>(bytes) {
-            Ok((guid, snapshot)) if guid == self.guid => Ok(snapshot),
-            Ok((guid, _)) => Err(self.fail(
+        let n = bytes.len();
+        if n < STATE_MAGIC.len() + 8 || !bytes.starts_with(STATE_MAGIC) {
+            return Err(self.fail(
+                CALL,
+                &format!(
+                    "{n} bytes are not a serialized state of a metachron FMU (they do not \
+                     start with {:?})",
+                    String::from_utf8_lossy(STATE_MAGIC)
+                ),
+            ));
+        }
+        let (body, sum) = bytes.split_at(n - 8);
+        let stored = u64::from_le_bytes(sum.try_into().unwrap_or_default());
+        if checksum(body) != stored {
+            return Err(self.fail(
+                CALL,
+                &format!(
+                    "the serialized state ({n} bytes) is corrupted: its checksum does not match \
+                     (truncated, extended or altered)"
+                ),
+            ));
+        }
+        let payload = &body[STATE_MAGIC.len()..];
+        match postcard::take_from_bytes::<(String, Snapshot<M>)>(payload) {
+            Ok((_, rest)) if !rest.is_empty() => Err(self.fail(
+                CALL,
+                &format!(
+                    "the serialized state has {} bytes after its end",
+                    rest.len()
+                ),
+            )),
+            Ok(((guid, snapshot), _)) if guid == self.guid => match snapshot.check() {
+                Ok(()) => Ok(snapshot),
+                Err(m) => Err(self.fail(CALL, &format!("the serialized state is invalid: {m}"))),
+            },
+            Ok(((guid, _), _)) => Err(self.fail(
                 CALL,
                 &format!(
                     "the state was serialized by an FMU with GUID {guid}, not {}",

@@ -457,7 +457,7 @@ fn wrong_array_lengths_are_errors() {
     );
     assert!(
         h.last(fmi2Status::fmi2Error)
-            .contains("are not a serialized state of this FMU")
+            .contains("is corrupted: its checksum does not match")
     );
     assert!(copy.is_null());
     unsafe { fmi2FreeFMUstate(h.c, &mut state) };
