@@ -44,18 +44,23 @@ pub struct CiliumGridParameters {
     pub radius: f64,
     /// Outer radius `R_o` \[m\] (rule: [`OverlapRule`]).
     pub outer_radius: f64,
-    /// Arc length \[m\] of the base collar (default `0`: none). Over the collar the sections
-    /// turn from the wall plane at the base into the normal sections at this arc length (their
-    /// normal blends linearly from the wall normal to the tangent), so that a cilium that leaves
-    /// the wall tilted does not cut it with its first sections. A tilt alpha needs about
-    /// `R_o alpha / cos(alpha)`.
+    /// Arc length \[m\] of the base collar (default `0`: the length of
+    /// [`CiliumGridParameters::collar_for_tilt`], with
+    /// [`CiliumGridParameters::collar_from_tilt`]). Over the collar the sections turn from the
+    /// wall plane at the base into the normal sections at this arc length (their normal blends
+    /// linearly from the wall normal to the tangent), so that a cilium that leaves the wall
+    /// tilted does not cut it with its first sections.
     #[serde(default)]
     pub base_collar: f64,
-    /// Shorten the radial lines that would cross the wall to end on it (default `false`: the
-    /// grid must stay above the wall, [`OversetError::WallCut`]). The outer values there come
-    /// from the background, whose no-slip wall they reach; a line may not be shortened below
-    /// `a + (R_o - a) / 4`, which is still a [`OversetError::WallCut`].
-    #[serde(default)]
+    /// Where `base_collar` is `0`: a collar of the length that the cilium's tilt at the base
+    /// needs, [`CiliumGridParameters::collar_for_tilt`] (default `true`), or none (`false`).
+    #[serde(default = "yes")]
+    pub collar_from_tilt: bool,
+    /// Shorten the radial lines that would cross the wall to end on it (default `true`; with
+    /// `false` the grid must stay above the wall, [`OversetError::WallCut`]). The outer values
+    /// there come from the background, whose no-slip wall they reach; a line may not be
+    /// shortened below `a + (R_o - a) / 4`, which is still a [`OversetError::WallCut`].
+    #[serde(default = "yes")]
     pub clip_at_wall: bool,
 }
 
@@ -98,6 +103,10 @@ impl OverlapRule {
     }
 }
 
+fn yes() -> bool {
+    true
+}
+
 impl CiliumGridParameters {
     /// The paper's sizes (16 x 18 x 448, Section 5; a = 112.5 nm, Table 1) with the outer
     /// radius of [`OverlapRule`] on `background`.
@@ -120,8 +129,46 @@ impl CiliumGridParameters {
             radius,
             outer_radius,
             base_collar: 0.0,
-            clip_at_wall: false,
+            collar_from_tilt: true,
+            clip_at_wall: true,
         }
+    }
+
+    /// The grid without its wall fit (no collar, no clipping): it must stay above the wall.
+    pub fn without_wall_fit(mut self) -> Self {
+        self.base_collar = 0.0;
+        self.collar_from_tilt = false;
+        self.clip_at_wall = false;
+        self
+    }
+
+    /// Collar length \[m\] for a cilium of length `length` \[m\] that leaves the wall at the
+    /// angle `tilt` \[rad\] from its normal: none below 1 degree (the first section clears the
+    /// wall, and clipped lines end on it), otherwise `max(2 R_o, R_o tilt / cos(tilt))`, at most
+    /// half the length. Over a collar `C` the section at arc length `s` is turned from the wall
+    /// plane by about `tilt s / C`: its lowest point stays above the wall from the base on when
+    /// `C >= R_o tilt / cos(tilt)`, and a collar shorter than about `2 R_o` folds the grid where
+    /// the cilium also bends near its base (the observed beat, `tests/wall_fit.rs`).
+    pub fn collar_for_tilt(&self, tilt: f64, length: f64) -> f64 {
+        if tilt.abs() < 1f64.to_radians() {
+            return 0.0;
+        }
+        let half = 0.5 * length;
+        let c = (2.0 * self.outer_radius).max(self.outer_radius * tilt.abs() / tilt.cos());
+        if c.is_finite() && c > 0.0 && tilt.abs() < FRAC_PI_2 {
+            c.min(half)
+        } else {
+            half
+        }
+    }
+
+    /// The collar length \[m\] of a grid about `centreline`.
+    fn collar_length(&self, centreline: &SampledCentreline) -> f64 {
+        if self.base_collar > 0.0 || !self.collar_from_tilt {
+            return self.base_collar;
+        }
+        let tilt = centreline.t[0].x.clamp(-1.0, 1.0).acos();
+        self.collar_for_tilt(tilt, centreline.length())
     }
 
     /// Outer radius \[m\] of the radial line from `x` along the unit vector `e`: `R_o`, or
@@ -163,6 +210,12 @@ impl CiliumGridParameters {
 
     fn validate(&self) -> Result<(), OversetError> {
         let bad = |name, reason: String| Err(OversetError::InvalidParameter { name, reason });
+        if !(self.base_collar >= 0.0 && self.base_collar.is_finite()) {
+            return bad(
+                "base_collar",
+                format!("must be zero or positive, got {:e}", self.base_collar),
+            );
+        }
         if self.radial_cells < 2 {
             return bad("radial_cells", format!("{} < 2", self.radial_cells));
         }
@@ -231,9 +284,10 @@ impl CiliumGrid {
         let centreline = SampledCentreline::sample(input, params.axial_cells, cilium, time)?;
         let sections = section_bases(&params, &centreline);
         let grid = HexGrid::new(params.cells(), vertices(&params, &centreline, &sections));
+        let collar = params.collar_length(&centreline);
         let turned = centreline
             .s
-            .partition_point(|&s| s < params.base_collar)
+            .partition_point(|&s| s < collar)
             .clamp(1, params.axial_cells);
         let out = Self {
             params,
@@ -599,14 +653,14 @@ impl CiliumGrid {
 /// collar the frame is turned so that the plane normal blends from the wall normal into the
 /// tangent; beyond it the sections are the normal planes of the frame.
 fn section_bases(params: &CiliumGridParameters, c: &SampledCentreline) -> Vec<(V3, V3)> {
-    let wall = |v: V3| V3::new(0.0, v.y, v.z);
-    let n0 = wall(c.n[0]).normalize();
-    let b0 = {
-        let b = wall(c.b[0]);
-        (b - n0 * n0.dot(&b)).normalize()
+    // Onto the wall plane exactly (the turn of the base section leaves round-off out of it).
+    let wall = |n: V3, b: V3| {
+        let n0 = V3::new(0.0, n.y, n.z).normalize();
+        let b = V3::new(0.0, b.y, b.z);
+        (n0, (b - n0 * n0.dot(&b)).normalize())
     };
-    let collar = params.base_collar;
-    (0..=params.axial_cells)
+    let collar = params.collar_length(c);
+    let mut bases: Vec<(V3, V3)> = (0..=params.axial_cells)
         .map(|k| {
             if collar > 0.0 && c.s[k] < collar {
                 let beta = c.s[k] / collar;
@@ -614,13 +668,13 @@ fn section_bases(params: &CiliumGridParameters, c: &SampledCentreline) -> Vec<(V
                 let turn = nalgebra::Rotation3::rotation_between(&c.t[k], &axis)
                     .unwrap_or_else(nalgebra::Rotation3::identity);
                 (turn * c.n[k], turn * c.b[k])
-            } else if k == 0 {
-                (n0, b0)
             } else {
                 (c.n[k], c.b[k])
             }
         })
-        .collect()
+        .collect();
+    bases[0] = wall(bases[0].0, bases[0].1);
+    bases
 }
 
 /// The vertices of eq. 11 with the tip cap, index [`HexGrid::vertex_index`], on the section

@@ -158,7 +158,7 @@ fn a_tilted_cilium_near_the_wall_gets_a_valid_grid_with_the_wall_fit() {
         normals: None,
         reference_normal: [0.0, 1.0, 0.0],
     };
-    let plain = CiliumGridParameters::sized([4, 12, 64], A, R);
+    let plain = CiliumGridParameters::sized([4, 12, 64], A, R).without_wall_fit();
     let err = CiliumGrid::new(plain, 0, &input, 0.0).unwrap_err();
     assert!(matches!(err, OversetError::WallCut { .. }), "{err}");
     let mut fitted = plain;

@@ -100,3 +100,71 @@ fn located_cell_values_in_the_collar() {
         "{collar_errors:?} vs {errors:?}"
     );
 }
+
+#[test]
+fn the_default_wall_fit_carries_the_observed_beat() {
+    // The observed beat (as in examples/prescribed_beat.rs, whose cilium grid has a 2 um
+    // collar): without the fit the grid cuts the wall at most instants; with the default fit (a
+    // collar from the tilt at the base, lines clipped at the wall) it never does. Where the
+    // cilium bends tighter than the outer radius the grid folds, with the fit or without.
+    use metachron_axoneme::observed::ObservedBeat;
+    use metachron_overset::{Interpolation, OverlapRule, OversetError};
+    let background = metachron_asl::CartesianGrid::new(&metachron_asl::GridParameters {
+        pcl_thickness: 14e-6,
+        mucus_thickness: 0.0,
+        pcl_cells: 56,
+        mucus_cells: 0,
+        ny: 32,
+        nz: 32,
+        length_y: 8e-6,
+        length_z: 8e-6,
+    })
+    .unwrap();
+    let rule = OverlapRule::new(&background, A, Interpolation::Trilinear);
+    let fitted = CiliumGridParameters::sized([8, 12, 56], A, rule.outer_radius);
+    let plain = fitted.without_wall_fit();
+    let (mut cut_plain, mut folds, mut valid) = (0, Vec::new(), 0);
+    for n in 0..12 {
+        let phase = 2.0 * std::f64::consts::PI * n as f64 / 12.0;
+        let r: Vec<[f64; 3]> = ObservedBeat
+            .shape(phase, 20)
+            .into_iter()
+            .map(|(x, h)| [h * L, 4e-6 + x * L, 4e-6])
+            .collect();
+        let v = vec![[0.0; 3]; r.len()];
+        let input = CentrelineInput {
+            positions: &r,
+            velocities: &v,
+            normals: None,
+            reference_normal: [0.0, 1.0, 0.0],
+        };
+        if matches!(
+            CiliumGrid::new(plain, 0, &input, 0.0),
+            Err(OversetError::WallCut { .. })
+        ) {
+            cut_plain += 1;
+        }
+        match CiliumGrid::new(fitted, 0, &input, 0.0) {
+            Ok(_) => valid += 1,
+            Err(OversetError::Fold {
+                arc_length,
+                curvature_radius,
+                outer_radius,
+                ..
+            }) => {
+                // A fold of the bend, not of the collar.
+                assert!(arc_length > 4e-6, "phase {n}/12: fold at {arc_length:e}");
+                assert!(curvature_radius < outer_radius);
+                folds.push(n);
+            }
+            Err(e) => panic!("phase {n}/12: {e}"),
+        }
+    }
+    println!(
+        "observed beat: the plain grid cuts the wall at {cut_plain} of 12 instants; with the \
+         default fit {valid} grids are valid and {} fold (instants {folds:?})",
+        folds.len()
+    );
+    assert_eq!(cut_plain, 9);
+    assert_eq!(valid, 10);
+}
