@@ -52,9 +52,7 @@ fn main() {
     let mut background = Simulation::new(p).expect("background");
     let g = background.model().grid().clone();
     let rule = OverlapRule::new(&g, A, Interpolation::Trilinear);
-    let mut params = CiliumGridParameters::sized([8, 12, 56], A, rule.outer_radius);
-    params.base_collar = 2e-6;
-    params.clip_at_wall = true;
+    let params = CiliumGridParameters::sized([8, 12, 56], A, rule.outer_radius);
     println!(
         "phase/2pi | holes | wall x-faces among them | constrained | hole cells | hole sets | pockets | flux correction [m/s] | GMRES"
     );

@@ -2,7 +2,8 @@
 //! in the periciliary liquid, at 12 instants of the cycle: the hydrodynamic force of the
 //! quasi-steady overset solver against the regularized Stokeslets with wall images and
 //! resistive-force theory, for the same node positions and velocities (14 Hz). The cilium
-//! grid has its wall fit (a base collar of 2 um, radial lines clipped at the wall); with
+//! grid has the default wall fit (a base collar from the tilt at the base, radial lines
+//! clipped at the wall); with
 //! `--plain` it has none, and where it would cut the wall (the recovery stroke sweeps low) the
 //! overset solver stops with `WallCut` and the example says where. Where the solver stops
 //! for another reason (a fold where the cilium bends tighter than the outer radius), the
@@ -56,11 +57,12 @@ fn main() {
     p.numerics.cfl_limit = 1e12;
     let bg = Simulation::new(p).expect("background");
     let rule = OverlapRule::new(bg.model().grid(), A, Interpolation::Trilinear);
+    // The default wall fit; `--plain`: the grid without it (where it cuts the wall, the solver
+    // refuses).
     let mut params = CiliumGridParameters::sized([8, 12, 56], A, rule.outer_radius);
-    // `--plain`: the grid without its wall fit (where it cuts the wall, the solver refuses).
-    let fit = !std::env::args().any(|a| a == "--plain");
-    params.base_collar = if fit { 2e-6 } else { 0.0 };
-    params.clip_at_wall = fit;
+    if std::env::args().any(|a| a == "--plain") {
+        params = params.without_wall_fit();
+    }
     // Near the wall (the recovery stroke) the Schwarz iteration needs more than the default 60.
     let settings = OversetSettings {
         max_schwarz_iterations: 150,
