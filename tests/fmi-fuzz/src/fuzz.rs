@@ -545,7 +545,11 @@ pub fn run(target: &'static Target, calls: u64, seed: u64) -> Result<Report, Str
         by_kind[Kind::ALL.iter().position(|k| *k == v.kind).unwrap_or(0)].push(v.vr);
     }
     let progress = Arc::new(AtomicU64::new(0));
-    let _watchdog = Watchdog::start(target.name, progress.clone(), Duration::from_secs(120));
+    let hang = std::env::var("METACHRON_FMI_FUZZ_HANG_S")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(120);
+    let _watchdog = Watchdog::start(target.name, progress.clone(), Duration::from_secs(hang));
     let mut seed_mix = Rng(seed);
     for b in target.name.bytes() {
         seed_mix.0 ^= u64::from(b);

@@ -28,9 +28,16 @@ fn fuzz(name: &str) {
     // every outcome occurs: refused and accepted calls, and calls in the instantiated,
     // initialization-mode, step-complete and error states
     assert!(report.refused > calls / 10 && report.accepted > calls / 20);
-    for (state, k) in [("instantiated", 0), ("initialization mode", 1), ("error", 5)] {
+    for (state, k) in [
+        ("instantiated", 0),
+        ("initialization mode", 1),
+        ("error", 5),
+    ] {
         let n = report.by_state[k];
-        assert!(n >= calls / 20_000, "{name}: only {n} calls in state {state}");
+        assert!(
+            n >= calls / 20_000,
+            "{name}: only {n} calls in state {state}"
+        );
     }
     assert!(
         report.by_state[2] > 0 && report.steps > 0,
