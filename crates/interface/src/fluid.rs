@@ -142,6 +142,24 @@ impl FluidInterface {
         variables
     }
 
+    /// The names of the inputs `r` and `v` of the node that the per-node output `slot` belongs
+    /// to: the declared dependencies of a fluid whose node outputs are declared as depending
+    /// on their own node (the Stokeslet and ASL FMUs; their crate docs say why).
+    pub fn own_node_inputs(&self, slot: Slot) -> Vec<String> {
+        let node = slot.index / if slot.field == Self::RESISTANCE { 9 } else { 3 };
+        [Self::POSITION, Self::VELOCITY]
+            .iter()
+            .flat_map(|&field| {
+                (0..3).map(move |a| Slot {
+                    cilium: slot.cilium,
+                    field,
+                    index: 3 * node + a,
+                })
+            })
+            .map(|s| self.layout.name(s))
+            .collect()
+    }
+
     /// `r` of each node of each cilium \[m\].
     pub fn positions(&self) -> &[Vec<Vec3>] {
         &self.positions

@@ -32,7 +32,7 @@ use metachron_asl::{
     AslParameters, GridParameters, ImposedVelocity, Simulation, TimeScheme, TopBoundary,
 };
 use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
-use metachron_interface::{FluidInterface, Geometry, Identity, Mat3, Slot};
+use metachron_interface::{FluidInterface, Geometry, Identity, Mat3};
 use metachron_overset::{
     CentrelineInput, CiliumGridParameters, Interpolation, OverlapRule, OversetSettings,
     QuasiSteadyOverset,
@@ -378,27 +378,8 @@ impl FmuModel for AslFmu {
 
     fn variables(c: &Config) -> Vec<Variable> {
         let start = FluidInterface::new(&c.geometry);
-        let layout = start.layout();
         let mut variables = start.variables(
-            |slot| {
-                let node = slot.index
-                    / if slot.field == FluidInterface::RESISTANCE {
-                        9
-                    } else {
-                        3
-                    };
-                [FluidInterface::POSITION, FluidInterface::VELOCITY]
-                    .iter()
-                    .flat_map(|&field| {
-                        (0..3).map(move |a| Slot {
-                            cilium: slot.cilium,
-                            field,
-                            index: 3 * node + a,
-                        })
-                    })
-                    .map(|s| layout.name(s))
-                    .collect()
-            },
+            |slot| start.own_node_inputs(slot),
             "Volume flux along +y through a plane y = const of the liquid layer (the volume \
              integral of v_y over the background divided by the patch length L_y)",
         );

@@ -17,7 +17,7 @@
 //! between the instances, which decides the coupling order, is the same.
 
 use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
-use metachron_interface::{FluidInterface, Geometry, Identity, Slot};
+use metachron_interface::{FluidInterface, Geometry, Identity};
 use metachron_stokeslet::{CiliumLoads, StokesletConfig, StokesletFluid};
 use serde::{Deserialize, Serialize};
 
@@ -114,29 +114,10 @@ impl FmuModel for StokesletFmu {
 
     fn variables(c: &Config) -> Vec<Variable> {
         let start = FluidInterface::new(&c.geometry);
-        let layout = start.layout();
         start.variables(
             // Declared: the node's own position and velocity (crate docs: every output
             // depends on every input).
-            |slot| {
-                let node = slot.index
-                    / if slot.field == FluidInterface::RESISTANCE {
-                        9
-                    } else {
-                        3
-                    };
-                [FluidInterface::POSITION, FluidInterface::VELOCITY]
-                    .iter()
-                    .flat_map(|&field| {
-                        (0..3).map(move |a| Slot {
-                            cilium: slot.cilium,
-                            field,
-                            index: 3 * node + a,
-                        })
-                    })
-                    .map(|s| layout.name(s))
-                    .collect()
-            },
+            |slot| start.own_node_inputs(slot),
             "Volume flux along +y that the cilia forces drive through a plane y = const \
              above the no-slip wall (h g_y / (pi mu) per Stokeslet)",
         )
