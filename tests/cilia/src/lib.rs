@@ -413,6 +413,37 @@ pub fn run(scenario: Scenario) -> Run {
     }
 }
 
+/// The same scenario file coupled by fmpy's FMU2Slave (`examples/fmpy/couple.py`, Gauss-Seidel
+/// like `metachron`) with the interpreter `python`, read back with the columns of `ours`
+/// (asserted equal) and its summary.
+pub fn couple_with_fmpy(python: &Path, file: &Path, ours: &Run) -> Run {
+    let root = repo_root();
+    let dir = tempfile::tempdir().expect("temporary folder");
+    let csv = dir.path().join("fmpy.csv");
+    let output = std::process::Command::new(python)
+        .arg(root.join("examples/fmpy/couple.py"))
+        .arg(file)
+        .arg("--out")
+        .arg(&csv)
+        .current_dir(&root)
+        .output()
+        .expect("python runs");
+    assert!(
+        output.status.success(),
+        "couple.py failed:\n{}\n{}",
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let (header, rows) = read_csv(&csv);
+    assert_eq!(header[1..], ours.columns[..], "same columns");
+    Run {
+        columns: header[1..].to_vec(),
+        rows,
+        summary: ours.summary.clone(),
+        error: None,
+    }
+}
+
 /// Reads a results CSV (quoted fields allowed in the header): header and rows.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path)

@@ -12,7 +12,9 @@
 //! the three steps; fmpy and metachron agreed bit for bit.
 
 use metachron::Scenario;
-use metachron_cilia_tests::{Run, fmu, max_relative_difference, python, read_csv, repo_root, run};
+use metachron_cilia_tests::{
+    couple_with_fmpy, fmu, max_relative_difference, python, repo_root, run,
+};
 
 #[test]
 #[ignore = "about 10 minutes per run of the three steps on 2 cores: run with --ignored"]
@@ -25,30 +27,7 @@ fn filament_in_the_resolved_liquid_agrees_with_fmpy_to_1e_9() {
     let t0 = std::time::Instant::now();
     let ours = run(Scenario::from_file(&file).expect("scenario")).completed();
     let ours_s = t0.elapsed().as_secs_f64();
-    let dir = tempfile::tempdir().unwrap();
-    let csv = dir.path().join("fmpy.csv");
-    let output = std::process::Command::new(&python)
-        .arg(root.join("examples/fmpy/couple.py"))
-        .arg(&file)
-        .arg("--out")
-        .arg(&csv)
-        .current_dir(&root)
-        .output()
-        .expect("python runs");
-    assert!(
-        output.status.success(),
-        "couple.py failed:\n{}\n{}",
-        String::from_utf8_lossy(&output.stdout),
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let (header, rows) = read_csv(&csv);
-    assert_eq!(header[1..], ours.columns[..], "same columns");
-    let theirs = Run {
-        columns: header[1..].to_vec(),
-        rows,
-        summary: ours.summary.clone(),
-        error: None,
-    };
+    let theirs = couple_with_fmpy(&python, &file, &ours);
     assert_eq!(theirs.rows.len(), 4, "rows: t = 0 and 3 steps");
     let worst = max_relative_difference(&ours, &theirs, &ours.columns);
     let power = ours.series("fluid.power");

@@ -8,7 +8,9 @@
 //! then `METACHRON_PYTHON=$PWD/.venv/bin/python cargo test -p metachron-cilia-tests`.
 
 use metachron::Scenario;
-use metachron_cilia_tests::{Run, fmu, max_relative_difference, python, read_csv, repo_root, run};
+use metachron_cilia_tests::{
+    couple_with_fmpy, fmu, max_relative_difference, python, repo_root, run,
+};
 
 #[test]
 fn fmpy_gauss_seidel_agrees_with_metachron_to_1e_9() {
@@ -18,30 +20,7 @@ fn fmpy_gauss_seidel_agrees_with_metachron_to_1e_9() {
     let root = repo_root();
     let file = root.join("examples/scenarios/cilia-beat.toml");
     let ours = run(Scenario::from_file(&file).expect("scenario")).completed();
-    let dir = tempfile::tempdir().unwrap();
-    let csv = dir.path().join("fmpy.csv");
-    let output = std::process::Command::new(&python)
-        .arg(root.join("examples/fmpy/couple.py"))
-        .arg(&file)
-        .arg("--out")
-        .arg(&csv)
-        .current_dir(&root)
-        .output()
-        .expect("python runs");
-    assert!(
-        output.status.success(),
-        "couple.py failed:\n{}\n{}",
-        String::from_utf8_lossy(&output.stdout),
-        String::from_utf8_lossy(&output.stderr)
-    );
-    let (header, rows) = read_csv(&csv);
-    assert_eq!(header[1..], ours.columns[..], "same columns");
-    let theirs = Run {
-        columns: header[1..].to_vec(),
-        rows,
-        summary: ours.summary.clone(),
-        error: None,
-    };
+    let theirs = couple_with_fmpy(&python, &file, &ours);
     assert_eq!(
         theirs.rows.len(),
         5 * 50 + 1,
