@@ -1420,7 +1420,9 @@ impl Fuzzer {
             4 => {
                 h = *self.rng.pick(&[1e300, f64::MAX, 1e6]);
                 if let Some(stop) = r.stop {
-                    valid = time + h <= stop;
+                    // the FMU allows the stop time to be passed by 1e-9 of the step or time
+                    let tolerance = 1e-9 * time.abs().max(h).max(f64::MIN_POSITIVE);
+                    valid = time + h <= stop + tolerance;
                 }
             }
             5 => {
