@@ -35,6 +35,18 @@ pub struct FluidInterface {
     stale: bool,
 }
 
+/// The outputs of a [`FluidInterface`] as published (`F`, `Frest`, `R`, `flux_y`), for a
+/// model whose FMU state must carry them because computing them again costs too much or
+/// would not repeat them bit for bit ([`FluidInterface::outputs`],
+/// [`FluidInterface::restore_outputs`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FluidOutputs {
+    force: Vec<Vec<Vec3>>,
+    force_at_rest: Vec<Vec<Vec3>>,
+    resistance: Vec<Vec<Mat3>>,
+    flux_y: f64,
+}
+
 /// What an FMU state holds of a [`FluidInterface`].
 #[derive(Debug, Clone, Serialize, Deserialize)]
 struct FluidInputs {
@@ -202,6 +214,26 @@ impl FluidInterface {
     /// The output `flux_y` \[m³/s\], computed with the outputs published: they are current.
     pub fn publish_flux_y(&mut self, flux_y: f64) {
         self.flux_y = flux_y;
+        self.stale = false;
+    }
+
+    /// The outputs, when they are current with the inputs (`None` when stale).
+    pub fn outputs(&self) -> Option<FluidOutputs> {
+        (!self.stale).then(|| FluidOutputs {
+            force: self.force.clone(),
+            force_at_rest: self.force_at_rest.clone(),
+            resistance: self.resistance.clone(),
+            flux_y: self.flux_y,
+        })
+    }
+
+    /// Puts back outputs that [`outputs`](Self::outputs) returned for the same inputs; they
+    /// are then current.
+    pub fn restore_outputs(&mut self, outputs: FluidOutputs) {
+        self.force = outputs.force;
+        self.force_at_rest = outputs.force_at_rest;
+        self.resistance = outputs.resistance;
+        self.flux_y = outputs.flux_y;
         self.stale = false;
     }
 

@@ -21,7 +21,7 @@ mod packaging;
 pub mod phase;
 mod structure;
 
-pub use fluid::FluidInterface;
+pub use fluid::{FluidInterface, FluidOutputs};
 pub use packaging::{Geometry, Identity, Row};
 pub use structure::StructureInterface;
 

@@ -32,7 +32,7 @@ use metachron_asl::{
     AslParameters, GridParameters, ImposedVelocity, Simulation, TimeScheme, TopBoundary,
 };
 use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
-use metachron_interface::{FluidInterface, Geometry, Identity, Mat3};
+use metachron_interface::{FluidInterface, FluidOutputs, Geometry, Identity};
 use metachron_overset::{
     CentrelineInput, CiliumGridParameters, Interpolation, OverlapRule, OversetSettings,
     QuasiSteadyOverset,
@@ -177,18 +177,6 @@ impl Config {
     }
 }
 
-/// The outputs of the last solve.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-struct Published {
-    force: Vec<Vec<[f64; 3]>>,
-    force_at_rest: Vec<Vec<[f64; 3]>>,
-    resistance: Vec<Vec<Mat3>>,
-    flux_y: f64,
-    /// Power into the liquid \[W\], mean `v_y` of the top cell layer \[m/s\], Schwarz
-    /// iterations.
-    diagnostics: [f64; 3],
-}
-
 /// What an FMU state holds.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 struct Saved {
@@ -196,8 +184,9 @@ struct Saved {
     config: String,
     time: f64,
     interface: FluidInterface,
-    /// The outputs, when they are current with the inputs.
-    published: Option<Published>,
+    /// The interface outputs, when they are current with the inputs.
+    outputs: Option<FluidOutputs>,
+    diagnostics: [f64; 3],
     /// The warm start of the next solve.
     warm: Vec<ImposedVelocity>,
 }
@@ -220,8 +209,9 @@ pub struct AslFmu {
     interface: FluidInterface,
     /// Warm start of the next solve.
     warm: Vec<ImposedVelocity>,
-    /// The outputs of the last solve.
-    published: Option<Published>,
+    /// Power into the liquid \[W\], mean `v_y` of the top cell layer \[m/s\], Schwarz
+    /// iterations, of the last solve.
+    diagnostics: [f64; 3],
     solvers: Option<Solvers>,
     loads: Vec<CiliumLoads>,
 }
@@ -233,7 +223,7 @@ impl Clone for AslFmu {
             time: self.time,
             interface: self.interface.clone(),
             warm: self.warm.clone(),
-            published: self.published.clone(),
+            diagnostics: self.diagnostics,
             solvers: None,
             loads: self.loads.clone(),
         }
@@ -248,20 +238,10 @@ impl AslFmu {
             time,
             interface,
             warm: Vec::new(),
-            published: None,
+            diagnostics: [0.0; 3],
             solvers: None,
             config,
         }
-    }
-
-    /// Hands the outputs to the interface (they are then current) and keeps them.
-    fn publish(&mut self, p: Published) {
-        for i in 0..p.force.len() {
-            self.interface
-                .publish(i, &p.force[i], &p.force_at_rest[i], &p.resistance[i]);
-        }
-        self.interface.publish_flux_y(p.flux_y);
-        self.published = Some(p);
     }
 
     /// Value reference of the first diagnostic output (after `implicit_interface` and
@@ -318,8 +298,9 @@ impl TryFrom<Saved> for AslFmu {
         let config: Config = toml::from_str(&s.config).map_err(|e| e.to_string())?;
         let mut m = Self::new(config, s.time, s.interface);
         m.warm = s.warm;
-        if let Some(p) = s.published {
-            m.publish(p);
+        m.diagnostics = s.diagnostics;
+        if let Some(outputs) = s.outputs {
+            m.interface.restore_outputs(outputs);
         }
         Ok(m)
     }
@@ -330,7 +311,8 @@ impl From<AslFmu> for Saved {
         Self {
             config: toml::to_string(&m.config).unwrap_or_default(),
             time: m.time,
-            published: m.published.filter(|_| !m.interface.is_stale()),
+            outputs: m.interface.outputs(),
+            diagnostics: m.diagnostics,
             interface: m.interface,
             warm: m.warm,
         }
@@ -471,33 +453,27 @@ impl FmuModel for AslFmu {
         let g = model.grid();
         let top = model.velocity().y.plane(g.nx() - 1);
         let surface = top.iter().sum::<f64>() / top.len() as f64;
-        let mut p = Published {
-            force: Vec::new(),
-            force_at_rest: Vec::new(),
-            resistance: Vec::new(),
-            flux_y: solvers.overset.flux_y(),
-            diagnostics: [
-                solution.power.iter().sum(),
-                surface,
-                solution.schwarz_iterations as f64,
-            ],
-        };
-        for ((forces, loads), v) in solution.node_forces.iter().zip(&self.loads).zip(velocities) {
+        self.diagnostics = [
+            solution.power.iter().sum(),
+            surface,
+            solution.schwarz_iterations as f64,
+        ];
+        let flux_y = solvers.overset.flux_y();
+        let velocities = velocities.to_vec();
+        for (i, (forces, loads)) in solution.node_forces.iter().zip(&self.loads).enumerate() {
             let force: Vec<[f64; 3]> = forces.iter().map(|f| [f[0], f[1], f[2]]).collect();
-            p.force_at_rest.push(
-                force
-                    .iter()
-                    .zip(&loads.resistance)
-                    .zip(v)
-                    .map(|((f, r), v)| {
-                        std::array::from_fn(|a| f[a] + (0..3).map(|b| r[a][b] * v[b]).sum::<f64>())
-                    })
-                    .collect(),
-            );
-            p.force.push(force);
-            p.resistance.push(loads.resistance.clone());
+            let at_rest: Vec<[f64; 3]> = force
+                .iter()
+                .zip(&loads.resistance)
+                .zip(&velocities[i])
+                .map(|((f, r), v)| {
+                    std::array::from_fn(|a| f[a] + (0..3).map(|b| r[a][b] * v[b]).sum::<f64>())
+                })
+                .collect();
+            self.interface
+                .publish(i, &force, &at_rest, &loads.resistance);
         }
-        self.publish(p);
+        self.interface.publish_flux_y(flux_y);
         Ok(())
     }
 
@@ -510,9 +486,8 @@ impl FmuModel for AslFmu {
     }
 
     fn get_real(&self, vr: u32) -> f64 {
-        match (vr.checked_sub(self.first_diagnostic()), &self.published) {
-            (Some(d @ 0..3), Some(p)) => p.diagnostics[d as usize],
-            (Some(0..3), None) => 0.0,
+        match vr.checked_sub(self.first_diagnostic()) {
+            Some(d @ 0..3) => self.diagnostics[d as usize],
             _ => self.interface.get_real(vr),
         }
     }
