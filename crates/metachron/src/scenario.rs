@@ -23,6 +23,48 @@ use crate::slave::{Causality, SlaveDescription, VariableType};
 /// To change the default run, change this file.
 pub const DEFAULT_SCENARIO: &str = include_str!("default_scenario.toml");
 
+/// The cilia of an FMU's side of the cilia interface (`docs/interface.md`): for each cilium
+/// index `i` of its variables `cilium[i].r[j,k]`, the number of nodes (the largest `j`).
+fn cilia_shape(d: &SlaveDescription) -> BTreeMap<u32, u32> {
+    let mut shape = BTreeMap::new();
+    for v in &d.variables {
+        let Some((cilium, node)) = cilium_node(&v.name) else {
+            continue;
+        };
+        let nodes = shape.entry(cilium).or_insert(0);
+        *nodes = node.max(*nodes);
+    }
+    shape
+}
+
+/// `(i, j)` of a name `cilium[i].r[j,k]`.
+fn cilium_node(name: &str) -> Option<(u32, u32)> {
+    let rest = name.strip_prefix("cilium[")?;
+    let (cilium, rest) = rest.split_once("].r[")?;
+    let (node, _) = rest.split_once(',')?;
+    Some((cilium.parse().ok()?, node.parse().ok()?))
+}
+
+/// "8 cilia of 21 nodes", or the nodes of each cilium where they differ.
+fn describe_shape(shape: &BTreeMap<u32, u32>) -> String {
+    let count = shape.len();
+    let cilia = if count == 1 { "cilium" } else { "cilia" };
+    let mut nodes: Vec<u32> = shape.values().copied().collect();
+    nodes.dedup();
+    match nodes.as_slice() {
+        [n] if shape.keys().copied().eq(1..=count as u32) => {
+            format!("{count} {cilia} of {n} nodes")
+        }
+        _ => {
+            let each: Vec<String> = shape
+                .iter()
+                .map(|(i, n)| format!("cilium[{i}]: {n}"))
+                .collect();
+            format!("{count} {cilia} with nodes {}", each.join(", "))
+        }
+    }
+}
+
 /// A problem with a scenario.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
@@ -589,6 +631,58 @@ impl Scenario {
         }
     }
 
+    /// Two instances that `auto_connect` joined through the cilia interface must have the same
+    /// cilia with the same nodes: otherwise the cilia or nodes that one has and the other lacks
+    /// would be left silently unconnected (a row of 8 structures on a one-cilium fluid, say).
+    /// Explicit `[[connection]]`s may join parts of the interfaces on purpose and are not checked.
+    fn check_cilia_shapes(
+        &self,
+        descriptions: &[&SlaveDescription],
+        connections: &[Connection],
+    ) -> Result<(), ScenarioError> {
+        let mut pairs: Vec<(usize, usize)> = connections
+            .iter()
+            .filter(|c| {
+                c.automatic
+                    && descriptions[c.from.instance].variables[c.from.variable]
+                        .name
+                        .starts_with("cilium[")
+            })
+            .map(|c| {
+                let (a, b) = (c.from.instance, c.to.instance);
+                (a.min(b), a.max(b))
+            })
+            .collect();
+        pairs.sort_unstable();
+        pairs.dedup();
+        for (a, b) in pairs {
+            let (shape_a, shape_b) = (cilia_shape(descriptions[a]), cilia_shape(descriptions[b]));
+            if shape_a == shape_b {
+                continue;
+            }
+            let who = |i: usize, shape: &BTreeMap<u32, u32>| {
+                format!(
+                    "`{}` ({}) with {}",
+                    self.fmus[i].name,
+                    descriptions[i].model_name,
+                    describe_shape(shape)
+                )
+            };
+            return Err(ScenarioError::Value {
+                file: self.file.clone(),
+                key: format!("fmu[{b}].path"),
+                expected: format!(
+                    "an FMU with the cilia of {}, since auto_connect wires the cilia interface by name \
+                     and would leave the rest unconnected (use the packaging for that many cilia \
+                     and nodes, or [[connection]]s for the part you mean)",
+                    who(a, &shape_a)
+                ),
+                found: who(b, &shape_b),
+            });
+        }
+        Ok(())
+    }
+
     /// Checks names against the slaves' variable tables (one description per `fmu` entry, in
     /// order) and resolves connections (explicit, then automatic), start values and the
     /// recorded variables.
@@ -757,6 +851,8 @@ impl Scenario {
                 }
             }
         }
+
+        self.check_cilia_shapes(descriptions, &connections)?;
 
         let mut start_values = Vec::new();
         for (i, fmu) in self.fmus.iter().enumerate() {

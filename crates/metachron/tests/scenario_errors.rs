@@ -242,3 +242,30 @@ fn unknown_scaling_quantity_lists_the_coupled_ones() {
         "bad.toml: key `coupling.scaling.Fr`: expected the name of a coupled quantity; did you mean `F`? (quantities: F, v), found `Fr`"
     );
 }
+
+/// A row of 8 filaments on a one-cilium fluid: auto_connect would wire cilium 1 and leave
+/// cilia 2 to 8 without a fluid. The scenario is refused, naming both FMUs' cilia.
+#[test]
+fn structure_and_fluid_with_other_cilia_are_refused() {
+    let scenario = |structure: &str, fluid: &str| {
+        format!(
+            "stop_time = 0.001\nstep = 0.0005\n\n[coupling]\nalgorithm = \"gauss-seidel\"\n\n\
+             [[fmu]]\nname = \"row\"\npath = \"{}\"\n\n[[fmu]]\nname = \"fluid\"\npath = \"{}\"\n",
+            common::fmu(structure).display(),
+            common::fmu(fluid).display()
+        )
+    };
+    let message = resolve(&scenario("FilamentRow8", "Rft"));
+    assert_eq!(
+        message,
+        "bad.toml: key `fmu[1].path`: expected an FMU with the cilia of `row` (FilamentRow8) with \
+         8 cilia of 21 nodes, since auto_connect wires the cilia interface by name and would \
+         leave the rest unconnected (use the packaging for that many cilia and nodes, or \
+         [[connection]]s for the part you mean), found `fluid` (Rft) with 1 cilium of 21 nodes"
+    );
+    // The matching packagings resolve.
+    let text = scenario("FilamentRow8", "RftRow8");
+    let scenario =
+        Scenario::from_toml(&text, Path::new("ok.toml"), Path::new("/")).expect("parses");
+    Simulation::new(scenario).expect("FilamentRow8 with RftRow8 resolves");
+}
