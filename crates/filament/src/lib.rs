@@ -10,7 +10,8 @@
 //! dimensionless, so no internal unit scaling is needed.
 //!
 //! Module order is dependency order: [`error`] -> [`config`] -> `linalg` -> [`filament`]
-//! (structure) -> [`rft`] (fluid) -> [`coupling`] (driver).
+//! (structure) -> [`rft`] (fluid) -> [`phase`] (the isolated power, for phase adaptation) ->
+//! [`coupling`] (driver).
 #![forbid(unsafe_code)]
 
 pub mod config;
@@ -18,6 +19,7 @@ pub mod coupling;
 pub mod error;
 pub mod filament;
 mod linalg;
+pub mod phase;
 pub mod rft;
 
 pub use config::{ActiveMoment, FilamentConfig, FilamentParams, IntegrationParameters};
@@ -27,4 +29,5 @@ pub use coupling::{
 };
 pub use error::FilamentError;
 pub use filament::{Filament, FilamentState, Mat3, NodeLoads, StepReport, Vec3};
+pub use phase::IsolatedPower;
 pub use rft::{DragCoefficients, FluidLoads, ResistiveForceTheory, RftConfig};

@@ -25,6 +25,12 @@
 //! - [`PhaseRule::Paper`]: the paper's update `φ ← ½ (φ W' − 2W)/(φ W' − W) φ`, with the W of
 //!   the step alone. It is the minimiser of the parabola through `(0, 0)` with value W and
 //!   slope W' at φ: a fixed point at φ = 0, not periodic, and unbounded in its jump.
+//! - [`LoadAdaptation`] (the rule `"load"`, the Filament's): the beat phase ψ = ω t − φ
+//!   advances at `ω (1 − λ (P − P₀(ψ)) / P̄₀)`, P the active power the cilium does now and
+//!   `P₀(ψ)` the power of the same cilium alone in a local (resistive-force) fluid
+//!   ([`PowerProfile`]): a load-dependent phase speed, the motors' force-velocity relation
+//!   linearised about the isolated beat. A cilium whose neighbours' flow helps it (less power
+//!   for the same phase) speeds up. It does not use W; the work rules above do not use P.
 
 use serde::{Deserialize, Serialize};
 
@@ -136,11 +142,17 @@ impl PhaseRule {
     /// The names as in a scenario or FMU parameter.
     pub const NAMES: [&'static str; 2] = ["gradient", "paper"];
 
-    /// The rule named `name` (`"gradient"` or `"paper"`).
+    /// The rule named `name` (`"gradient"` or `"paper"`). [`LOAD_RULE`] is not one of these
+    /// (it needs the active power and an isolated cilium's power profile): its error says so.
     pub fn from_name(name: &str) -> Result<Self, String> {
         match name {
             "gradient" => Ok(Self::Gradient),
             "paper" => Ok(Self::Paper),
+            LOAD_RULE => Err(format!(
+                "phase rule `{LOAD_RULE}` is offered by the Filament FMU only (it needs the \
+                 power profile of the isolated cilium); expected one of {:?}",
+                Self::NAMES
+            )),
             other => Err(format!(
                 "unknown phase rule `{other}`; expected one of {:?}",
                 Self::NAMES
@@ -211,6 +223,147 @@ impl PhaseAdaptation {
             PhaseRule::Gradient => gradient_flow(phi, &self.memory, self.rate, dt),
             PhaseRule::Paper => paper_update(phi, step.work(phi), step.slope(phi)),
         }
+    }
+}
+
+/// The name of the load-dependent rule ([`LoadAdaptation`]) in a scenario or FMU parameter.
+pub const LOAD_RULE: &str = "load";
+
+/// Harmonics kept by a [`PowerProfile`] at most.
+pub const PROFILE_HARMONICS: usize = 32;
+
+/// A power profile `P₀(ψ) = a₀ + Σ_{k=1}^{K} (a_k cos kψ + b_k sin kψ)` \[W\] over the beat
+/// phase ψ \[rad\]: the trigonometric interpolant of samples taken uniformly over one cycle,
+/// truncated to [`PROFILE_HARMONICS`]. 2π periodic by construction (serde).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PowerProfile {
+    /// `a₀, a₁, b₁, a₂, b₂, …` \[W\].
+    coefficients: Vec<f64>,
+}
+
+impl PowerProfile {
+    /// The profile through `samples[j] = P₀(2π j / n)` \[W\], `n = samples.len() ≥ 3`: its
+    /// discrete Fourier coefficients up to `min(PROFILE_HARMONICS, (n − 1) / 2)`. The mean
+    /// must be positive (the motors do work over a beat).
+    pub fn from_samples(samples: &[f64]) -> Result<Self, String> {
+        let n = samples.len();
+        if n < 3 {
+            return Err(format!(
+                "power profile from {n} samples: expected at least 3 over a cycle"
+            ));
+        }
+        if let Some(bad) = samples.iter().find(|p| !p.is_finite()) {
+            return Err(format!(
+                "power profile sample {bad} W: expected finite powers"
+            ));
+        }
+        let harmonics = PROFILE_HARMONICS.min((n - 1) / 2);
+        let mut coefficients = Vec::with_capacity(2 * harmonics + 1);
+        coefficients.push(samples.iter().sum::<f64>() / n as f64);
+        for k in 1..=harmonics {
+            let (mut a, mut b) = (0.0, 0.0);
+            for (j, p) in samples.iter().enumerate() {
+                // the angle reduced to one turn before the product, so that it stays exact
+                let x = std::f64::consts::TAU * ((j * k) % n) as f64 / n as f64;
+                let (s, c) = x.sin_cos();
+                a += p * c;
+                b += p * s;
+            }
+            coefficients.push(2.0 * a / n as f64);
+            coefficients.push(2.0 * b / n as f64);
+        }
+        if coefficients[0].partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            return Err(format!(
+                "power profile of mean {} W: expected a positive mean power",
+                coefficients[0]
+            ));
+        }
+        Ok(Self { coefficients })
+    }
+
+    /// The mean power over a cycle, `P̄₀ = a₀` \[W\].
+    pub fn mean(&self) -> f64 {
+        self.coefficients[0]
+    }
+
+    /// The number of harmonics K.
+    pub fn harmonics(&self) -> usize {
+        (self.coefficients.len() - 1) / 2
+    }
+
+    /// `P₀(ψ)` \[W\].
+    pub fn power(&self, psi: f64) -> f64 {
+        // cos kψ, sin kψ by the rotation recurrence from the one-turn-reduced angle
+        let (s1, c1) = psi.rem_euclid(std::f64::consts::TAU).sin_cos();
+        let (mut s, mut c) = (0.0, 1.0);
+        let mut p = self.coefficients[0];
+        for ab in self.coefficients[1..].chunks_exact(2) {
+            (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+            p += ab[0] * c + ab[1] * s;
+        }
+        p
+    }
+}
+
+/// The load-dependent phase rule `"load"` of one cilium (serde, so that it travels in an FMU
+/// state): the beat phase ψ = ω t − φ advances at `ω (1 − λ (P − P₀(ψ)) / P̄₀)`, so the phase
+/// offset φ of the forcing moves at
+///
+/// `dφ/dt = rate · clamp((P − P₀(ψ)) / P̄₀, −1, 1)`, `rate = λ ω` \[rad/s\],
+///
+/// with P the active power the cilium does now and [`PowerProfile`] P₀ the power of the
+/// isolated cilium at the same beat phase. Where the cilium beats as it would alone
+/// (`P = P₀(ψ)`) the phase speed is ω, at any φ: no phase is preferred, φ = 0 included. The
+/// clamp bounds |dφ/dt| by `rate` (it acts only on start transients). The rule waits
+/// `settle` \[s\] after the start (the transient from rest is not the load of a neighbour).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LoadAdaptation {
+    /// `λ ω` \[rad/s\].
+    rate: f64,
+    /// The isolated cilium's power over the beat phase.
+    reference: PowerProfile,
+    /// The time from which the rule acts \[s\].
+    from: f64,
+}
+
+impl LoadAdaptation {
+    /// The rule with `rate = λ ω` \[rad/s\] and the isolated power profile `reference`,
+    /// acting from the time `from` \[s\] on.
+    pub fn new(rate: f64, reference: PowerProfile, from: f64) -> Result<Self, String> {
+        if !(rate.is_finite() && rate >= 0.0) {
+            return Err(format!(
+                "phase adaptation rate {rate} rad/s: expected a finite rate >= 0"
+            ));
+        }
+        if !from.is_finite() {
+            return Err(format!("load rule start {from} s: expected a finite time"));
+        }
+        Ok(Self {
+            rate,
+            reference,
+            from,
+        })
+    }
+
+    /// The isolated cilium's power profile.
+    pub fn reference(&self) -> &PowerProfile {
+        &self.reference
+    }
+
+    /// `dφ/dt` \[rad/s\] at the beat phase `psi` \[rad\] and active power `power` \[W\].
+    pub fn rate_of_change(&self, psi: f64, power: f64) -> f64 {
+        let excess = (power - self.reference.power(psi)) / self.reference.mean();
+        self.rate * excess.clamp(-1.0, 1.0)
+    }
+
+    /// The new phase offset after a step of `dt` \[s\] that ended at `time` \[s\] with the
+    /// beat phase `psi` \[rad\] and the active power `power` \[W\], from the offset `phi`
+    /// \[rad\] the step ran with (explicit in the step, continuous, not wrapped).
+    pub fn update(&self, phi: f64, psi: f64, power: f64, time: f64, dt: f64) -> f64 {
+        if time <= self.from || !power.is_finite() {
+            return phi;
+        }
+        phi + dt * self.rate_of_change(psi, power)
     }
 }
 
@@ -376,6 +529,80 @@ mod tests {
             PhaseRule::from_name("papr")
                 .unwrap_err()
                 .contains("\"gradient\"")
+        );
+    }
+
+    /// A trigonometric polynomial of 3 harmonics, positive mean.
+    fn poly(psi: f64) -> f64 {
+        2.0 + 0.8 * psi.cos() - 0.3 * psi.sin() + 0.5 * (2.0 * psi).cos() + 0.1 * (3.0 * psi).sin()
+    }
+
+    #[test]
+    fn power_profile_interpolates_a_trigonometric_polynomial_exactly() {
+        for n in [7, 64, 200, 401] {
+            let samples: Vec<f64> = (0..n).map(|j| poly(TAU * j as f64 / n as f64)).collect();
+            let p = PowerProfile::from_samples(&samples).unwrap();
+            assert_eq!(p.harmonics(), PROFILE_HARMONICS.min((n - 1) / 2));
+            assert!((p.mean() - 2.0).abs() < 1e-14);
+            for psi in [0.0, 0.3, -2.0, 7.5, 1e3] {
+                assert!((p.power(psi) - poly(psi)).abs() < 1e-13, "n {n}, psi {psi}");
+                // 2π periodic
+                assert!((p.power(psi + 3.0 * TAU) - p.power(psi)).abs() < 1e-12);
+            }
+        }
+        assert!(PowerProfile::from_samples(&[1.0, 2.0]).is_err());
+        assert!(
+            PowerProfile::from_samples(&[1.0, f64::NAN, 2.0])
+                .unwrap_err()
+                .contains("NaN")
+        );
+        assert!(
+            PowerProfile::from_samples(&[-1.0, 0.5, 0.2])
+                .unwrap_err()
+                .contains("positive mean")
+        );
+    }
+
+    #[test]
+    fn load_rule_is_periodic_prefers_no_phase_and_is_rate_limited() {
+        let n = 200;
+        let samples: Vec<f64> = (0..n).map(|j| poly(TAU * j as f64 / n as f64)).collect();
+        let reference = PowerProfile::from_samples(&samples).unwrap();
+        let rate = 4.0;
+        let rule = LoadAdaptation::new(rate, reference, 0.5).unwrap();
+        let dt = 1e-3;
+        // the isolated beat (P = P₀(ψ)) keeps every phase, φ = 0 and any other
+        for phi in [0.0, 0.4, -2.0, 10.0] {
+            for psi in [0.0, 1.0, -3.0, 20.0] {
+                let next = rule.update(phi, psi, poly(psi), 1.0, dt);
+                assert!((next - phi).abs() < 1e-15 * rate, "phi {phi}, psi {psi}");
+            }
+        }
+        // more power than alone slows the beat (φ grows), less speeds it up, linearly in λ
+        let (psi, extra) = (0.7, 0.1);
+        let up = rule.update(0.0, psi, poly(psi) + extra, 1.0, dt);
+        let down = rule.update(0.0, psi, poly(psi) - extra, 1.0, dt);
+        assert!((up - rate * dt * extra / 2.0).abs() < 1e-15);
+        assert!((down + rate * dt * extra / 2.0).abs() < 1e-15);
+        // the same at φ = 0 as anywhere: no fixed point at 0, the rule does not see φ
+        assert!((rule.update(3.0, psi, poly(psi) + extra, 1.0, dt) - 3.0 - up).abs() < 1e-15);
+        // 2π periodic in ψ
+        let shifted = rule.update(0.0, psi + 4.0 * TAU, poly(psi) + extra, 1.0, dt);
+        assert!((shifted - up).abs() < 1e-15);
+        // |Δφ| ≤ rate dt whatever the power
+        for power in [-1e3, 0.0, 1e3] {
+            assert!(rule.update(0.0, psi, power, 1.0, dt).abs() <= rate * dt);
+        }
+        // nothing before the start, nor from a non-finite power
+        assert_eq!(rule.update(0.2, psi, 50.0, 0.5, dt), 0.2);
+        assert_eq!(rule.update(0.2, psi, f64::NAN, 1.0, dt), 0.2);
+        let reference = rule.reference().clone();
+        assert!(LoadAdaptation::new(-1.0, reference.clone(), 0.0).is_err());
+        assert!(LoadAdaptation::new(1.0, reference, f64::NAN).is_err());
+        assert!(
+            PhaseRule::from_name(LOAD_RULE)
+                .unwrap_err()
+                .contains("Filament FMU only")
         );
     }
 }
