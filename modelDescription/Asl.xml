@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Asl" guid="{640a9e6a-7cdd-5d94-90b5-3bf51bdf01e2}" description="Periciliary liquid (14 um deep, 8 x 8 um periodic patch, background 56 x 32 x 32) resolved around 1 cilia (21 nodes each) on body-fitted grids of 8 x 12 x 56 cells by the overset method, quasi-steady; fluid side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Asl" guid="{39a78501-a6df-5f54-95ca-4710d5e1094e}" description="Periciliary liquid (14 um deep, 8 x 8 um periodic patch, background 56 x 32 x 32) resolved around 1 cilia (21 nodes each) on body-fitted grids of 8 x 12 x 56 cells by the overset method, quasi-steady; fluid side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Asl" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -911,6 +911,10 @@
     <ScalarVariable name="surface_velocity_y" valueReference="444" description="Mean v_y of the top cell layer of the background" causality="output" variability="continuous" initial="calculated"><Real unit="m/s"/></ScalarVariable>
     <!-- index 446 -->
     <ScalarVariable name="schwarz_iterations" valueReference="445" description="Schwarz iterations of the last solve (a count)" causality="output" variability="continuous" initial="calculated"><Real/></ScalarVariable>
+    <!-- index 447 -->
+    <ScalarVariable name="snapshot_folder" valueReference="446" description="Folder for ParaView snapshots of the background and cilium-grid flow (legacy VTK), made if missing; empty: no snapshots" causality="parameter" variability="fixed" initial="exact"><String start=""/></ScalarVariable>
+    <!-- index 448 -->
+    <ScalarVariable name="snapshot_every" valueReference="447" description="Write a snapshot every this many communication steps (at least 1), from step 0" causality="parameter" variability="fixed" initial="exact"><Integer start="10"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -213,6 +213,12 @@ impl QuasiSteadyOverset {
         self.grids.iter()
     }
 
+    /// The cilium grids of the last solve with their flow (cell-centred velocity and
+    /// pressure).
+    pub fn cilium_flows(&self) -> impl Iterator<Item = (&CiliumGrid, &StokesState)> {
+        self.grids.iter().zip(self.bodies.iter().map(|b| &b.state))
+    }
+
     /// The flow of the cilia `cilia` (base to tip nodes, positions and velocities) at time
     /// `time` \[s\] (module documentation).
     ///

@@ -11,7 +11,8 @@
 //! donors, eq. 16) -> [`cilium_grid`] (eq. 11, tip cap, overlap rule, bad-geometry checks,
 //! location of points) -> [`hole`] (background nodes inside cilium grids, Section 4.3 step 3)
 //! -> [`diffusion`], [`krylov`], [`stokes`] (the flow on a body-fitted grid) -> [`coupled`]
-//! (cilia in the background liquid, both ways, quasi-steady).
+//! (cilia in the background liquid, both ways, quasi-steady); [`output`] (ParaView snapshots
+//! of the cilium grids).
 //!
 //! ```
 //! use metachron_overset::{CentrelineInput, CiliumGrid, CiliumGridParameters};
@@ -34,6 +35,7 @@ pub mod geometry;
 pub mod hole;
 pub mod interpolation;
 pub mod krylov;
+pub mod output;
 pub mod sphere;
 pub mod stokes;
 
@@ -48,5 +50,6 @@ pub use geometry::HexGrid;
 pub use hole::{Hole, cut_holes, hole_velocities};
 pub use interpolation::{BackgroundInterpolator, Donor, Interpolation, XBoundary};
 pub use krylov::{bicgstab, gmres};
+pub use output::write_cilium_vtk;
 pub use sphere::sphere_grid;
 pub use stokes::{StokesOperator, StokesState, ale_history};

@@ -25,6 +25,16 @@
 //! restored state gives the same outputs, and the same outputs after the next inputs, bit for
 //! bit. The solvers themselves hold nothing else between solves and are built again.
 //!
+//! **Snapshots.** With the parameter `snapshot_folder` set (empty: none), every
+//! `snapshot_every`-th communication step writes the flow at the step's start, for ParaView
+//! (legacy VTK, binary): the background `asl_NNNNNN.vtk` (cell-centred velocity, pressure;
+//! `metachron_asl::output::write_vtk`) and each cilium grid `cilium<i>_NNNNNN.vtk`
+//! ([`metachron_overset::write_cilium_vtk`]), `NNNNNN` the step number from 0, so ParaView
+//! opens each as a time series. A snapshot right after a restored state solves the flow of
+//! the current inputs again for the fields (its outputs are not changed: the fields agree
+//! with them to the Schwarz tolerance). A folder that cannot be made or written is an error
+//! naming it.
+//!
 //! **Declared dependencies.** As for the Stokeslet FMU, `ModelStructure` lists for each node's
 //! outputs that node's `r` and `v`, and for the scalar outputs all inputs.
 
@@ -35,10 +45,11 @@ use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResu
 use metachron_interface::{FluidInterface, FluidOutputs, Geometry, Identity};
 use metachron_overset::{
     CentrelineInput, CiliumGridParameters, Interpolation, OverlapRule, OversetSettings,
-    QuasiSteadyOverset,
+    OversetSolution, QuasiSteadyOverset, write_cilium_vtk,
 };
 use metachron_stokeslet::{CiliumLoads, ResistanceEstimate, StokesletConfig, StokesletFluid};
 use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
 
 /// `resources/config.toml` of the ASL FMU (unknown keys are errors; SI units).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -189,6 +200,28 @@ struct Saved {
     diagnostics: [f64; 3],
     /// The warm start of the next solve.
     warm: Vec<ImposedVelocity>,
+    snapshots: Snapshots,
+}
+
+/// The snapshot parameters and the steps taken (module documentation).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Snapshots {
+    /// `snapshot_folder`; empty: no snapshots.
+    folder: String,
+    /// `snapshot_every` (at least 1).
+    every: i32,
+    /// Communication steps completed since the start.
+    steps: u64,
+}
+
+impl Default for Snapshots {
+    fn default() -> Self {
+        Self {
+            folder: String::new(),
+            every: 10,
+            steps: 0,
+        }
+    }
 }
 
 /// The solvers, built from the configuration when first needed (they are not part of the
@@ -213,7 +246,11 @@ pub struct AslFmu {
     /// iterations, of the last solve.
     diagnostics: [f64; 3],
     solvers: Option<Solvers>,
+    /// Whether the solvers hold the flow of the current inputs (false after a clone or a
+    /// restored state, which build the solvers again).
+    fields_current: bool,
     loads: Vec<CiliumLoads>,
+    snapshots: Snapshots,
 }
 
 impl Clone for AslFmu {
@@ -225,7 +262,9 @@ impl Clone for AslFmu {
             warm: self.warm.clone(),
             diagnostics: self.diagnostics,
             solvers: None,
+            fields_current: false,
             loads: self.loads.clone(),
+            snapshots: self.snapshots.clone(),
         }
     }
 }
@@ -240,7 +279,9 @@ impl AslFmu {
             warm: Vec::new(),
             diagnostics: [0.0; 3],
             solvers: None,
+            fields_current: false,
             config,
+            snapshots: Snapshots::default(),
         }
     }
 
@@ -292,6 +333,78 @@ impl AslFmu {
     }
 }
 
+impl AslFmu {
+    /// Builds the solvers if they are not built.
+    fn build_solvers(&mut self) -> Result<(), ModelError> {
+        if self.solvers.is_none() {
+            self.solvers = Some(Solvers {
+                overset: self.config.solver()?,
+                resistance: self.config.resistance()?,
+            });
+        }
+        Ok(())
+    }
+
+    /// The overset flow of the current inputs from the warm start `warm`, building the
+    /// solvers where needed.
+    fn solve(&mut self, warm: Vec<ImposedVelocity>) -> Result<OversetSolution, ModelError> {
+        self.build_solvers()?;
+        let time = self.time;
+        let overset = &mut self.solvers.as_mut().expect("built above").overset;
+        let inputs: Vec<CentrelineInput<'_>> = self
+            .interface
+            .positions()
+            .iter()
+            .zip(self.interface.velocities())
+            .map(|(r, v)| CentrelineInput {
+                positions: r,
+                velocities: v,
+                normals: None,
+                reference_normal: [0.0, 0.0, 1.0],
+            })
+            .collect();
+        overset.set_warm_start(warm);
+        overset
+            .solve(&inputs, time)
+            .map_err(|e| ModelError::Solver {
+                time,
+                message: format!("ASL overset fluid: {e}"),
+            })
+    }
+
+    /// Writes the snapshot of the flow of the current inputs (module documentation).
+    fn write_snapshot(&mut self) -> Result<(), ModelError> {
+        let name = self.snapshots.folder.clone();
+        let folder = PathBuf::from(&name);
+        let failed = |path: &std::path::Path, e: &dyn std::fmt::Display| ModelError::InvalidValue {
+            variable: "snapshot_folder".into(),
+            value: name.clone(),
+            expected: format!(
+                "a folder where snapshots can be written: {}: {e}",
+                path.display()
+            ),
+        };
+        std::fs::create_dir_all(&folder).map_err(|e| failed(&folder, &e))?;
+        self.prepare_outputs()?;
+        if !self.fields_current {
+            // The solvers were built again (clone, restored state): solve for the fields
+            // from a copy of the warm start, leaving the outputs and the warm start as they are.
+            self.solve(self.warm.clone())?;
+            self.fields_current = true;
+        }
+        let step = self.snapshots.steps;
+        let overset = &self.solvers.as_ref().expect("solved above").overset;
+        let path = folder.join(format!("asl_{step:06}.vtk"));
+        metachron_asl::output::write_vtk(overset.background().model(), &path)
+            .map_err(|e| failed(&path, &e))?;
+        for (grid, flow) in overset.cilium_flows() {
+            let path = folder.join(format!("cilium{}_{step:06}.vtk", grid.cilium() + 1));
+            write_cilium_vtk(grid, flow, &path).map_err(|e| failed(&path, &e))?;
+        }
+        Ok(())
+    }
+}
+
 impl TryFrom<Saved> for AslFmu {
     type Error = String;
     fn try_from(s: Saved) -> Result<Self, String> {
@@ -299,6 +412,7 @@ impl TryFrom<Saved> for AslFmu {
         let mut m = Self::new(config, s.time, s.interface);
         m.warm = s.warm;
         m.diagnostics = s.diagnostics;
+        m.snapshots = s.snapshots;
         if let Some(outputs) = s.outputs {
             m.interface.restore_outputs(outputs);
         }
@@ -315,6 +429,7 @@ impl From<AslFmu> for Saved {
             diagnostics: m.diagnostics,
             interface: m.interface,
             warm: m.warm,
+            snapshots: m.snapshots,
         }
     }
 }
@@ -391,6 +506,18 @@ impl FmuModel for AslFmu {
             variables
                 .push(Variable::real_output(name, description, unit).depends_on(inputs.clone()));
         }
+        let defaults = Snapshots::default();
+        variables.push(Variable::string_parameter(
+            "snapshot_folder",
+            "Folder for ParaView snapshots of the background and cilium-grid flow (legacy VTK), \
+             made if missing; empty: no snapshots",
+            defaults.folder,
+        ));
+        variables.push(Variable::integer_parameter(
+            "snapshot_every",
+            "Write a snapshot every this many communication steps (at least 1), from step 0",
+            defaults.every,
+        ));
         variables
     }
 
@@ -412,36 +539,17 @@ impl FmuModel for AslFmu {
             return Ok(());
         }
         self.check_bases()?;
-        if self.solvers.is_none() {
-            self.solvers = Some(Solvers {
-                overset: self.config.solver()?,
-                resistance: self.config.resistance()?,
-            });
-        }
-        let time = self.time;
+        self.build_solvers()?;
+        let warm = std::mem::take(&mut self.warm);
+        let solved = self.solve(warm);
+        // On failure the solver keeps the warm start it was given.
         let solvers = self.solvers.as_mut().expect("built above");
+        self.warm = solvers.overset.warm_start().to_vec();
+        let solution = solved?;
+        self.fields_current = true;
+        let time = self.time;
         let positions = self.interface.positions();
         let velocities = self.interface.velocities();
-        let inputs: Vec<CentrelineInput<'_>> = positions
-            .iter()
-            .zip(velocities)
-            .map(|(r, v)| CentrelineInput {
-                positions: r,
-                velocities: v,
-                normals: None,
-                reference_normal: [0.0, 0.0, 1.0],
-            })
-            .collect();
-        solvers
-            .overset
-            .set_warm_start(std::mem::take(&mut self.warm));
-        let solved = solvers.overset.solve(&inputs, time);
-        // On failure the solver keeps the warm start it was given.
-        self.warm = solvers.overset.warm_start().to_vec();
-        let solution = solved.map_err(|e| ModelError::Solver {
-            time,
-            message: format!("ASL overset fluid: {e}"),
-        })?;
         solvers
             .resistance
             .evaluate(positions, velocities, &mut self.loads)
@@ -478,6 +586,11 @@ impl FmuModel for AslFmu {
     }
 
     fn do_step(&mut self, _: f64, h: f64, _: &Logger) -> Result<StepResult, ModelError> {
+        let every = self.snapshots.every.max(1) as u64;
+        if !self.snapshots.folder.is_empty() && self.snapshots.steps.is_multiple_of(every) {
+            self.write_snapshot()?;
+        }
+        self.snapshots.steps += 1;
         self.time += h;
         if self.config.time_dependent() {
             self.interface.mark_stale();
@@ -499,6 +612,31 @@ impl FmuModel for AslFmu {
 
     fn get_boolean(&self, _: u32) -> bool {
         self.interface.implicit()
+    }
+
+    fn get_integer(&self, _: u32) -> i32 {
+        self.snapshots.every
+    }
+
+    fn set_integer(&mut self, _: u32, value: i32) -> Result<(), ModelError> {
+        if value < 1 {
+            return Err(ModelError::InvalidValue {
+                variable: "snapshot_every".into(),
+                value: value.to_string(),
+                expected: "a number of communication steps, at least 1".into(),
+            });
+        }
+        self.snapshots.every = value;
+        Ok(())
+    }
+
+    fn get_string(&self, _: u32) -> String {
+        self.snapshots.folder.clone()
+    }
+
+    fn set_string(&mut self, _: u32, value: &str) -> Result<(), ModelError> {
+        value.clone_into(&mut self.snapshots.folder);
+        Ok(())
     }
 
     fn set_boolean(&mut self, _: u32, value: bool) -> Result<(), ModelError> {

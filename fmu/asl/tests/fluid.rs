@@ -22,7 +22,8 @@ fn model() -> (AslFmu, u32) {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let resources = Resources::new(Some(root.join("resources/single")));
     let config = AslFmu::load_config(&resources).unwrap();
-    let variables = AslFmu::variables(&config).len() as u32;
+    // Without the two snapshot parameters (String, Integer), which come last.
+    let variables = AslFmu::variables(&config).len() as u32 - 2;
     let mut m = AslFmu::instantiate(&config, &Logger::silent()).unwrap();
     m.exit_initialization(&Logger::silent()).unwrap();
     (m, variables)
