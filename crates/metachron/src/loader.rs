@@ -1400,6 +1400,18 @@ impl Slave for FmuSlave {
                     .getRealStatus(&fmi2StatusKind::LastSuccessfulTime, &mut last);
                 let last_successful_time =
                     matches!(status, fmi2Status::Ok | fmi2Status::Warning).then_some(last);
+                // fmi2Terminated: the model asks to end the simulation (FMI 2.0, 4.2.3); an
+                // FMU that does not answer does not ask.
+                let mut terminated = fmi2False;
+                let status = self
+                    .fmu
+                    .getBooleanStatus(&fmi2StatusKind::Terminated, &mut terminated);
+                if matches!(status, fmi2Status::Ok | fmi2Status::Warning) && terminated != fmi2False
+                {
+                    return Ok(StepOutcome::Terminated {
+                        last_successful_time,
+                    });
+                }
                 Ok(StepOutcome::Discarded {
                     last_successful_time,
                 })

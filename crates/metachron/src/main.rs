@@ -205,6 +205,12 @@ fn report(
                 summary.master_seconds_per_step * 1e6,
                 out.display()
             );
+            if let Some(end) = &summary.ended_by {
+                eprintln!(
+                    "metachron: instance `{}` ended the simulation at t = {} s (fmi2Terminated), before the stop time {} s",
+                    end.instance, end.time, summary.stop_time
+                );
+            }
             if summary.completed
                 && several_cilia(&out.join("results.csv"))
                 && let Err(e) = analyze(out)

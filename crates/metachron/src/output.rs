@@ -161,7 +161,8 @@ pub struct Summary {
     pub scenario: String,
     /// Coupling algorithm.
     pub algorithm: String,
-    /// Whether the run reached the stop time.
+    /// Whether the run ended normally: at the stop time, or earlier where an FMU ended the
+    /// simulation (`ended_by`).
     pub completed: bool,
     /// Why it stopped early, if it did.
     pub error: Option<String>,
@@ -171,6 +172,8 @@ pub struct Summary {
     pub stop_time: f64,
     /// Time reached \[s\].
     pub end_time: f64,
+    /// The FMU that ended the simulation before the stop time, if one did.
+    pub ended_by: Option<EndedBy>,
     /// Communication step \[s\].
     pub step: f64,
     /// Accepted steps (pieces of halved steps included).
@@ -193,6 +196,18 @@ pub struct Summary {
     pub instances: Vec<InstanceTime>,
     /// Warnings (model description validation, algebraic loops).
     pub warnings: Vec<String>,
+}
+
+/// An FMU that ended the simulation: its `fmi2DoStep` answered `fmi2Discard` with
+/// `fmi2Terminated` true (FMI 2.0, 4.2.3), as the Stair model of the Modelica Reference FMUs
+/// does when its counter reaches 10.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EndedBy {
+    /// The instance.
+    pub instance: String,
+    /// Where the run ended \[s\]: the end of the step if the FMU's `fmi2LastSuccessfulTime`
+    /// is that (the step is kept), otherwise the start of the step.
+    pub time: f64,
 }
 
 impl Summary {

@@ -13,7 +13,7 @@ use crate::coupling::{
 };
 use crate::loader::FmuArchive;
 use crate::names::suggestion;
-use crate::output::{CsvRecorder, InstanceTime, Summary, seconds};
+use crate::output::{CsvRecorder, EndedBy, InstanceTime, Summary, seconds};
 use crate::scenario::{CouplingSettings, OnDiscard, Scenario, ScenarioError, SystemPlan};
 use crate::slave::{Slave, SlaveDescription};
 
@@ -255,6 +255,7 @@ impl Simulation {
     ) -> (Summary, Option<RunError>) {
         let started = Instant::now();
         let mut end_time = self.scenario.start_time;
+        let mut ended_by = None;
         let steps_before = resume.as_ref().map_or(0, |c| c.system.counters.steps);
         if let Some(r) = recorder.as_deref_mut() {
             r.set_kinds(self.column_kinds());
@@ -263,6 +264,7 @@ impl Simulation {
             &mut recorder,
             progress,
             &mut end_time,
+            &mut ended_by,
             checkpointing,
             resume,
         );
@@ -298,6 +300,7 @@ impl Simulation {
             start_time: self.scenario.start_time,
             stop_time: self.scenario.stop_time,
             end_time,
+            ended_by,
             step: self.scenario.step,
             steps: counters.steps,
             rejected_steps: counters.rejected_steps,
@@ -415,6 +418,7 @@ impl Simulation {
         recorder: &mut Option<&mut CsvRecorder>,
         progress: bool,
         end_time: &mut f64,
+        ended_by: &mut Option<EndedBy>,
         checkpointing: Option<&Checkpointing>,
         resume: Option<Checkpoint>,
     ) -> Result<(), RunError> {
@@ -454,14 +458,34 @@ impl Simulation {
             record(&mut self.system, recorder, s.start_time)?;
         }
         *end_time = s.time_at(first);
+        // the time of the last row written
+        let mut last_row = if first % every == 0 {
+            s.time_at(first)
+        } else {
+            f64::NEG_INFINITY
+        };
         for k in first..n {
             let (t0, t1) = (s.time_at(k), s.time_at(k + 1));
             self.system
                 .advance_interval(self.algorithm.as_mut(), t0, t1, halve)
                 .map_err(coupling)?;
+            if let Some(end) = self.system.ended() {
+                // An FMU ended the simulation (fmi2Terminated): the last row is at the end,
+                // as fmpy's simulate_fmu records it, when the system is consistent there.
+                *end_time = end.time;
+                if end.consistent && end.time > last_row {
+                    record(&mut self.system, recorder, end.time)?;
+                }
+                *ended_by = Some(EndedBy {
+                    instance: self.system.names()[end.instance].clone(),
+                    time: end.time,
+                });
+                break;
+            }
             *end_time = t1;
             if (k + 1) % every == 0 || k + 1 == n {
                 record(&mut self.system, recorder, t1)?;
+                last_row = t1;
             }
             if let Some(cp) = checkpointing
                 && (k + 1) % cp.every == 0

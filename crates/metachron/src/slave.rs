@@ -139,6 +139,13 @@ pub enum StepOutcome {
         /// `fmi2LastSuccessfulTime` \[s\], when the slave answers it.
         last_successful_time: Option<f64>,
     },
+    /// The slave asks to end the simulation (`fmi2Discard` with `fmi2Terminated` true): the
+    /// model reached its end at `last_successful_time` (the end of the step, or before it).
+    /// The master ends the run there; the slave takes no further step.
+    Terminated {
+        /// `fmi2LastSuccessfulTime` \[s\], when the slave answers it.
+        last_successful_time: Option<f64>,
+    },
 }
 
 /// A failed call into a slave.

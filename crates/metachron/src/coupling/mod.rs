@@ -39,7 +39,7 @@ pub use iqn_ils::IqnIls;
 pub use jacobi::Jacobi;
 pub use scaling::{InterfaceScaling, UnknownQuantity};
 pub use strong::{Acceleration, StrongCoupling};
-pub use system::{CoupledSystem, Inputs, Kind, Stopwatch, SystemState};
+pub use system::{CoupledSystem, Ended, Inputs, Kind, Stopwatch, SystemState};
 
 /// Why the coupled simulation stopped.
 #[derive(Debug, thiserror::Error)]

@@ -6,7 +6,8 @@ use crate::slave::StepOutcome;
 /// Steps each instance of `passes` from `t` by `h`, in that order, setting its inputs as its
 /// [`Inputs`] says and reading its outputs; then does the exchange at `t + h`. Counts one
 /// iteration. An instance that discards the step ends the sweep at once with
-/// [`StepResult::Rejected`] (no exchange; the caller restores the saved state).
+/// [`StepResult::Rejected`] (no exchange; the caller restores the saved state). An instance
+/// that ends the simulation sets [`CoupledSystem::ended`] for this sweep.
 ///
 /// - Jacobi: every instance with [`Inputs::Keep`] (the inputs of the exchange at `t`);
 /// - Gauss-Seidel: the first instance of the order with [`Inputs::Keep`], the others with
@@ -20,6 +21,7 @@ pub(super) fn sweep(
     passes: impl IntoIterator<Item = (usize, Inputs)>,
 ) -> Result<StepResult, CouplingError> {
     sys.count_iteration();
+    sys.clear_ended();
     for (i, inputs) in passes {
         if let StepOutcome::Discarded {
             last_successful_time,

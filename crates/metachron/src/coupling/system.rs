@@ -194,6 +194,20 @@ pub struct SystemState {
     pub counters: Counters,
 }
 
+/// Where an instance ended the simulation: its step answered `fmi2Discard` with
+/// `fmi2Terminated` true ([`StepOutcome::Terminated`]). The run ends at `time`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ended {
+    /// The instance.
+    pub instance: usize,
+    /// Where the run ends \[s\]: the end of the step when the instance's
+    /// `fmi2LastSuccessfulTime` is that, otherwise the start of the step.
+    pub time: f64,
+    /// Whether every instance is at `time` with the exchange done, so that a row can be
+    /// recorded there: the step was completed, or the state at its start was restored.
+    pub consistent: bool,
+}
+
 /// The slaves and the preallocated exchange buffers.
 pub struct CoupledSystem {
     names: Vec<String>,
@@ -232,6 +246,8 @@ pub struct CoupledSystem {
     clock: Stopwatch,
     counters: Counters,
     warnings: Vec<String>,
+    /// Set by a step in which an instance ended the simulation.
+    ended: Option<Ended>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -403,6 +419,7 @@ impl CoupledSystem {
             clock: Stopwatch::new(n),
             counters: Counters::default(),
             warnings,
+            ended: None,
         }
     }
 
@@ -439,6 +456,18 @@ impl CoupledSystem {
     /// Counts one pass over the slaves (see [`Counters::iterations`]).
     pub(super) fn count_iteration(&mut self) {
         self.counters.iterations += 1;
+    }
+
+    /// Whether, and where, an instance ended the simulation in the last step
+    /// ([`advance_interval`](Self::advance_interval) returns there; the run must end).
+    pub fn ended(&self) -> Option<Ended> {
+        self.ended
+    }
+
+    /// Forgets an end set by an earlier pass (each pass of a strong-coupling step decides
+    /// anew).
+    pub(super) fn clear_ended(&mut self) {
+        self.ended = None;
     }
 
     /// Wall-time accounting so far.
@@ -606,9 +635,32 @@ impl CoupledSystem {
             self.set_inputs(i, all, t)?;
         }
         self.fresh[i] = false;
-        let outcome = self.slaves[i]
+        let mut outcome = self.slaves[i]
             .do_step(t, h, self.no_rollback)
             .map_err(|e| self.slave_error(t, i, e))?;
+        if let StepOutcome::Terminated {
+            last_successful_time,
+        } = outcome
+        {
+            // The model ended the simulation. If it reached the end of the step, the step
+            // is complete (its outputs are those at t + h) and the run ends after it;
+            // otherwise the step is discarded and the run ends at t.
+            let end = t + h;
+            let reached =
+                last_successful_time.is_some_and(|ts| (ts - end).abs() <= 1e-9 * h.max(end.abs()));
+            self.ended = Some(Ended {
+                instance: i,
+                time: if reached { end } else { t },
+                consistent: reached,
+            });
+            outcome = if reached {
+                StepOutcome::Complete
+            } else {
+                StepOutcome::Discarded {
+                    last_successful_time,
+                }
+            };
+        }
         if read && outcome == StepOutcome::Complete {
             self.get_outputs(i, t + h)?;
         }
@@ -821,7 +873,8 @@ impl CoupledSystem {
     }
 
     /// Advances the system from communication point `t0` to `t1` with `algorithm`, retrying
-    /// discarded steps with halved steps down to `min_step` when `halve` is set.
+    /// discarded steps with halved steps down to `min_step` when `halve` is set. Returns
+    /// early, with [`ended`](Self::ended) set, where an instance ends the simulation.
     pub fn advance_interval(
         &mut self,
         algorithm: &mut dyn CouplingAlgorithm,
@@ -843,10 +896,23 @@ impl CoupledSystem {
             match algorithm.step(self, t, h)? {
                 StepResult::Accepted => {
                     self.counters.steps += 1;
-                    if last {
+                    if last || self.ended.is_some() {
                         return Ok(());
                     }
                     t += h;
+                }
+                StepResult::Rejected { .. } if self.ended.is_some() => {
+                    // An instance ended the simulation before the end of the step (or at its
+                    // end, and another discarded the step): the run ends at t, with the
+                    // state there restored when it was saved.
+                    if save {
+                        self.restore(t)?;
+                    }
+                    if let Some(end) = self.ended.as_mut() {
+                        end.time = t;
+                        end.consistent = save;
+                    }
+                    return Ok(());
                 }
                 StepResult::Rejected {
                     instance,

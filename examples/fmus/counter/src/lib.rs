@@ -4,7 +4,8 @@
 //! reports whether the count is even (Boolean output `even`), the count modulo 3 (Integer
 //! output `phase`, an Enumeration in the test that declares it so) and the count as a Real
 //! (`x = count`, so that a Real column checks the others). Two counters connected count to
-//! increment and even to enabled exercise Integer and Boolean connections.
+//! increment and even to enabled exercise Integer and Boolean connections. A step whose
+//! count would leave the Integer range ends the simulation (`fmi2Terminated`).
 
 use metachron_fmi::{
     Causality, FmuModel, Initial, Logger, ModelError, ModelInfo, Resources, Start, StepResult,
@@ -137,9 +138,19 @@ impl FmuModel for Counter {
         Ok(())
     }
 
-    fn do_step(&mut self, _: f64, _: f64, _: &Logger) -> Result<StepResult, ModelError> {
+    fn do_step(&mut self, t: f64, _: f64, _: &Logger) -> Result<StepResult, ModelError> {
         if self.enabled {
-            self.count = self.count.wrapping_add(self.increment);
+            // A count that would leave the Integer range ends the simulation (fmi2Discard
+            // with fmi2Terminated), the count unchanged: a model that ends by itself.
+            let Some(count) = self.count.checked_add(self.increment) else {
+                return Ok(StepResult::Terminate {
+                    reason: format!(
+                        "the count {} plus the increment {} leaves the Integer range at t = {t} s",
+                        self.count, self.increment
+                    ),
+                });
+            };
+            self.count = count;
         }
         Ok(StepResult::Completed)
     }
