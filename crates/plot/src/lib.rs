@@ -4,7 +4,14 @@
 //! `results.csv` written by `metachron run` (columns `<instance>.cilium[i].r[j,a]`, see
 //! `docs/interface.md`); [`plot_beat`] draws the shapes like the paper's Fig. 4: the cilium in
 //! its power stroke (tip moving towards +y) in red, in its recovery stroke in blue.
+//!
+//! [`plot_flow_plane`] draws a velocity field in a plane (speed as colour, arrows, the
+//! centrelines over it); [`plot_time_series`] draws quantities over time (e.g. `flux_y`).
 #![forbid(unsafe_code)]
+
+mod field;
+
+pub use field::{PlaneField, plot_flow_plane, plot_time_series};
 
 use std::path::{Path, PathBuf};
 

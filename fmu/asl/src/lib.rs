@@ -30,7 +30,9 @@
 //! (legacy VTK, binary): the background `asl_NNNNNN.vtk` (cell-centred velocity, pressure;
 //! `metachron_asl::output::write_vtk`) and each cilium grid `cilium<i>_NNNNNN.vtk`
 //! ([`metachron_overset::write_cilium_vtk`]), `NNNNNN` the step number from 0, so ParaView
-//! opens each as a time series. A snapshot right after a restored state solves the flow of
+//! opens each as a time series; and `flow_NNNNNN.png`, the background flow in the beat plane
+//! of the first cilium (the cell plane through its base, normal to z) with the centrelines
+//! of the cilia based in that plane. A snapshot right after a restored state solves the flow of
 //! the current inputs again for the fields (its outputs are not changed: the fields agree
 //! with them to the Schwarz tolerance). A folder that cannot be made or written is an error
 //! naming it.
@@ -401,7 +403,51 @@ impl AslFmu {
             let path = folder.join(format!("cilium{}_{step:06}.vtk", grid.cilium() + 1));
             write_cilium_vtk(grid, flow, &path).map_err(|e| failed(&path, &e))?;
         }
-        Ok(())
+        let path = folder.join(format!("flow_{step:06}.png"));
+        self.plot_beat_plane(&path).map_err(|e| failed(&path, &e))
+    }
+
+    /// The background flow in the beat plane of the first cilium (the plane of cells through
+    /// its base, normal to z), with the centrelines of the cilia based in it.
+    fn plot_beat_plane(&self, path: &std::path::Path) -> Result<(), metachron_plot::PlotError> {
+        let model = self
+            .solvers
+            .as_ref()
+            .expect("solved before")
+            .overset
+            .background()
+            .model();
+        let g = model.grid();
+        let positions = self.interface.positions();
+        let z = positions[0][0][2];
+        let k = ((z / g.dz()) as usize).min(g.nz() - 1);
+        let field = metachron_plot::PlaneField {
+            horizontal: (0..=g.ny()).map(|j| j as f64 * g.dy()).collect(),
+            vertical: (0..=g.nx()).map(|i| g.x_face(i)).collect(),
+            velocity: (0..g.nx())
+                .flat_map(|i| (0..g.ny()).map(move |j| (i, j)))
+                .map(|(i, j)| {
+                    let v = metachron_asl::operators::centre_velocity(model.velocity(), i, j, k);
+                    [v[1], v[0]]
+                })
+                .collect(),
+        };
+        let in_plane: Vec<Vec<(f64, f64)>> = positions
+            .iter()
+            .filter(|r| ((r[0][2] / g.dz()) as usize).min(g.nz() - 1) == k)
+            .map(|r| r.iter().map(|p| (p[1], p[0])).collect())
+            .collect();
+        metachron_plot::plot_flow_plane(
+            &field,
+            &in_plane,
+            &format!(
+                "{}: flow in the beat plane z = {:.2} um, t = {:.4} s",
+                self.config.fmu.model_identifier,
+                (k as f64 + 0.5) * g.dz() * 1e6,
+                self.time
+            ),
+            path,
+        )
     }
 }
 

@@ -113,10 +113,17 @@ fn snapshots_hold_the_solved_flow_every_n_steps() {
         .map(|e| e.unwrap().file_name().into_string().unwrap())
         .collect();
     names.sort();
-    assert_eq!(names, ["asl_000000.vtk", "cilium1_000000.vtk"]);
+    assert_eq!(
+        names,
+        ["asl_000000.vtk", "cilium1_000000.vtk", "flow_000000.png"]
+    );
     for name in &names {
         let bytes = std::fs::metadata(out.join(name)).unwrap().len();
         println!("{name}: {bytes} bytes");
+        assert!(bytes > 10_000, "{name}: {bytes} bytes");
+    }
+    if let Some(keep) = std::env::var_os("ASL_SNAPSHOT_PNG") {
+        std::fs::copy(out.join("flow_000000.png"), keep).unwrap();
     }
 
     // The background: the flux through y = const from the file's cell-centred v_y.
