@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Filament" guid="{fa7fad05-30c3-5ca5-9027-d92e2b62de6f}" description="Row of 1 elastic cilia (21 nodes each), clamped at the epithelium and driven by a travelling active moment; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Filament" guid="{8b91c3e0-cb2a-590d-9f79-b8c3d4986168}" description="Row of 1 elastic cilia (21 nodes each), clamped at the epithelium and driven by a travelling active moment; structural side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Filament" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -793,9 +793,9 @@
     <!-- index 386 -->
     <ScalarVariable name="phase_adaptation" valueReference="385" description="Adapt each cilium&apos;s phase after every step to reduce the work of its active moment (paper Section 5, true), or keep the phases fixed (false)" causality="parameter" variability="fixed" initial="exact"><Boolean start="false"/></ScalarVariable>
     <!-- index 387 -->
-    <ScalarVariable name="phase_rule" valueReference="386" description="Phase adaptation rule: &quot;gradient&quot; (rate-limited gradient flow on the work of the last beat cycle) or &quot;paper&quot; (the paper&apos;s update, fixed point at phi = 0)" causality="parameter" variability="fixed" initial="exact"><String start="gradient"/></ScalarVariable>
+    <ScalarVariable name="phase_rule" valueReference="386" description="Phase adaptation rule: &quot;gradient&quot; (rate-limited gradient flow on the work of the last beat cycle), &quot;paper&quot; (the paper&apos;s update, fixed point at phi = 0) or &quot;load&quot; (the beat speeds up when the active power falls below the isolated cilium&apos;s)" causality="parameter" variability="fixed" initial="exact"><String start="gradient"/></ScalarVariable>
     <!-- index 388 -->
-    <ScalarVariable name="phase_rate" valueReference="387" description="Bound on |d phi/dt| of the gradient phase rule" causality="parameter" variability="fixed" initial="exact"><Real unit="rad/s" min="0.0" start="8.79645943005142"/></ScalarVariable>
+    <ScalarVariable name="phase_rate" valueReference="387" description="Rate of the phase rule: the bound on |d phi/dt| of &quot;gradient&quot;, lambda omega of &quot;load&quot;" causality="parameter" variability="fixed" initial="exact"><Real unit="rad/s" min="0.0" start="8.79645943005142"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -15,15 +15,20 @@
 //! the paper's Section 5 for the filament: after every step each cilium shifts the phase φ of
 //! its active moment by the rule `phase_rule` (`"gradient"`, the default: a gradient flow on
 //! the work of its active moment over the last beat cycle, at most `phase_rate` rad/s fast,
-//! default 0.1 ω; `"paper"`: the paper's update), `metachron_interface::phase`,
-//! `docs/phase.md`.
+//! default 0.1 ω; `"paper"`: the paper's update; `"load"`: the beat phase advances at
+//! `ω (1 − λ (P − P₀(ψ))/P̄₀)` with `phase_rate = λ ω`, P its active power and P₀ the power
+//! of the same cilium alone in the resistive-force fluid, computed by the FMU at its first
+//! step), `metachron_interface::phase`, `docs/phase.md`.
 
+use metachron_filament::rft::PAPER_PCL_VISCOSITY;
 use metachron_filament::{
-    ActiveMoment, Filament, FilamentConfig, FilamentError, FilamentParams, FilamentState,
-    IntegrationParameters, NodeLoads,
+    ActiveMoment, DragCoefficients, Filament, FilamentConfig, FilamentError, FilamentParams,
+    FilamentState, IntegrationParameters, NodeLoads, ResistiveForceTheory, RftConfig,
 };
 use metachron_fmi::{FmuModel, Logger, ModelError, ModelInfo, Resources, StepResult, Variable};
-use metachron_interface::phase::{PhaseAdaptation, PhaseRule, WorkHarmonics};
+use metachron_interface::phase::{
+    LOAD_RULE, LoadAdaptation, PhaseAdaptation, PhaseRule, PowerProfile, WorkHarmonics,
+};
 use metachron_interface::{
     CiliaLayout, Field, Identity, Role, Row, Shape, Slot, StructureInterface, fields,
 };
@@ -69,18 +74,67 @@ impl Config {
     fn adaptation(&self) -> Adaptation {
         Adaptation {
             on: false,
-            rule: PhaseRule::Gradient,
+            rule: Rule::Work(PhaseRule::Gradient),
             rate: 0.1 * self.active.angular_frequency(),
         }
     }
+
+    /// The reference liquid of the load rule: resistive-force theory with Lighthill's
+    /// coefficients at the PCL viscosity, the filament's radius, its length as the wavelength
+    /// (the `Rft.fmu` packagings).
+    fn reference_liquid(&self) -> RftConfig {
+        RftConfig {
+            viscosity: PAPER_PCL_VISCOSITY,
+            radius: self.filament.radius,
+            coefficients: DragCoefficients::Lighthill {
+                wavelength: self.filament.length,
+            },
+            shear_rate: 0.0,
+        }
+    }
 }
+
+/// The phase rule: one on the work of the active moment, or the load rule.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+enum Rule {
+    /// `"gradient"` or `"paper"`.
+    Work(PhaseRule),
+    /// `"load"`.
+    Load,
+}
+
+impl Rule {
+    fn from_name(name: &str) -> Result<Self, String> {
+        if name == LOAD_RULE {
+            return Ok(Self::Load);
+        }
+        PhaseRule::from_name(name).map(Self::Work).map_err(|_| {
+            let [a, b] = PhaseRule::NAMES;
+            format!(
+                "unknown phase rule `{name}`; expected one of {:?}",
+                [a, b, LOAD_RULE]
+            )
+        })
+    }
+
+    fn name(&self) -> &'static str {
+        match self {
+            Self::Work(r) => r.name(),
+            Self::Load => LOAD_RULE,
+        }
+    }
+}
+
+/// Steps per cycle of the load rule's isolated reference beat: those of the first step,
+/// within these bounds.
+const REFERENCE_STEPS: (usize, usize) = (16, 1000);
 
 /// The phase adaptation parameters `phase_adaptation`, `phase_rule`, `phase_rate` (after the
 /// per-cilium variables, in that order).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct Adaptation {
     on: bool,
-    rule: PhaseRule,
+    rule: Rule,
     /// Bound on |dφ/dt| of the gradient rule \[rad/s\].
     rate: f64,
 }
@@ -128,6 +182,7 @@ struct Saved {
     states: Vec<FilamentState>,
     adapt: Adaptation,
     adaptations: Vec<PhaseAdaptation>,
+    load: Option<LoadAdaptation>,
 }
 
 /// The filament FMU.
@@ -147,8 +202,11 @@ pub struct FilamentFmu {
     backup: Vec<FilamentState>,
     /// Phase adaptation: on or off, rule and rate.
     adapt: Adaptation,
-    /// Each cilium's phase adaptation and the work of its recent past (empty when off).
+    /// Each cilium's phase adaptation and the work of its recent past (empty when off or
+    /// under the load rule).
     adaptations: Vec<PhaseAdaptation>,
+    /// The load rule, the same for every cilium (built at the first step).
+    load: Option<LoadAdaptation>,
 }
 
 impl TryFrom<Saved> for FilamentFmu {
@@ -167,6 +225,7 @@ impl TryFrom<Saved> for FilamentFmu {
             states: s.states,
             adapt: s.adapt,
             adaptations: s.adaptations,
+            load: s.load,
         })
     }
 }
@@ -181,6 +240,7 @@ impl From<FilamentFmu> for Saved {
             states: m.states,
             adapt: m.adapt,
             adaptations: m.adaptations,
+            load: m.load,
         }
     }
 }
@@ -226,21 +286,58 @@ impl FilamentFmu {
                 expected: e.to_string(),
             })?;
         }
-        self.adaptations = if self.adapt.on {
-            let c = &self.config;
-            let adaptation =
-                PhaseAdaptation::new(self.adapt.rule, self.adapt.rate, 1.0 / c.active.frequency)
-                    .map_err(|expected| ModelError::InvalidValue {
-                        variable: "phase_rate".into(),
-                        value: self.adapt.rate.to_string(),
-                        expected,
-                    })?;
-            vec![adaptation; self.states.len()]
-        } else {
-            Vec::new()
+        self.adaptations = match self.adapt.rule {
+            Rule::Work(rule) if self.adapt.on => {
+                let c = &self.config;
+                let adaptation =
+                    PhaseAdaptation::new(rule, self.adapt.rate, 1.0 / c.active.frequency).map_err(
+                        |expected| ModelError::InvalidValue {
+                            variable: "phase_rate".into(),
+                            value: self.adapt.rate.to_string(),
+                            expected,
+                        },
+                    )?;
+                vec![adaptation; self.states.len()]
+            }
+            _ => Vec::new(),
         };
+        self.load = None;
         self.interface.mark_built();
         Ok(())
+    }
+
+    /// The load rule from the isolated cilium's power at the steps per cycle of `h`, acting
+    /// one beat period after the start (the start from rest is no neighbour's load).
+    fn build_load_rule(&self, h: f64) -> Result<LoadAdaptation, ModelError> {
+        let c = &self.config;
+        let (lo, hi) = REFERENCE_STEPS;
+        let steps = (1.0 / (c.active.frequency * h))
+            .round()
+            .clamp(lo as f64, hi as f64) as usize;
+        let fluid = ResistiveForceTheory::new(c.reference_liquid())
+            .map_err(|e| ModelError::Fatal(format!("load rule reference liquid: {e}")))?;
+        let alone =
+            self.filament
+                .isolated_power(&fluid, steps)
+                .map_err(|e| ModelError::Solver {
+                    time: self.start_time,
+                    message: format!("phase_rule \"load\": the isolated cilium: {e}"),
+                })?;
+        let reference =
+            PowerProfile::from_samples(&alone.samples).map_err(|e| ModelError::Solver {
+                time: self.start_time,
+                message: format!("phase_rule \"load\": the isolated cilium's power: {e}"),
+            })?;
+        LoadAdaptation::new(
+            self.adapt.rate,
+            reference,
+            self.start_time + 1.0 / c.active.frequency,
+        )
+        .map_err(|expected| ModelError::InvalidValue {
+            variable: "phase_rate".into(),
+            value: self.adapt.rate.to_string(),
+            expected,
+        })
     }
 }
 
@@ -283,13 +380,16 @@ impl FmuModel for FilamentFmu {
         variables.push(Variable::string_parameter(
             "phase_rule",
             "Phase adaptation rule: \"gradient\" (rate-limited gradient flow on the work of the \
-             last beat cycle) or \"paper\" (the paper's update, fixed point at phi = 0)",
+             last beat cycle), \"paper\" (the paper's update, fixed point at phi = 0) or \
+             \"load\" (the beat speeds up when the active power falls below the isolated \
+             cilium's)",
             adapt.rule.name(),
         ));
         variables.push(
             Variable::real_parameter(
                 "phase_rate",
-                "Bound on |d phi/dt| of the gradient phase rule",
+                "Rate of the phase rule: the bound on |d phi/dt| of \"gradient\", lambda omega \
+                 of \"load\"",
                 Some("rad/s"),
                 adapt.rate,
             )
@@ -321,6 +421,7 @@ impl FmuModel for FilamentFmu {
             bends: vec![0.0; c.row.count],
             adapt: c.adaptation(),
             adaptations: Vec::new(),
+            load: None,
         })
     }
 
@@ -341,10 +442,14 @@ impl FmuModel for FilamentFmu {
     }
 
     fn do_step(&mut self, _: f64, h: f64, _: &Logger) -> Result<StepResult, ModelError> {
+        if self.adapt.on && self.adapt.rule == Rule::Load && self.load.is_none() {
+            self.load = Some(self.build_load_rule(h)?);
+        }
         self.backup.clone_from(&self.states);
         let adaptations_before = self.adaptations.clone();
         let filament = &self.filament;
         let adaptations = &mut self.adaptations;
+        let load = &self.load;
         let result = self
             .states
             .par_iter_mut()
@@ -378,6 +483,16 @@ impl FmuModel for FilamentFmu {
                     state
                         .set_phase_offset(next)
                         .map_err(|e| model_error(i, e))?;
+                }
+                if let Some(rule) = load {
+                    for (i, state) in self.states.iter_mut().enumerate() {
+                        let psi = state.beat_phase(filament);
+                        let (power, time) = (state.active_power(), state.time());
+                        let next = rule.update(state.phase_offset(), psi, power, time, h);
+                        state
+                            .set_phase_offset(next)
+                            .map_err(|e| model_error(i, e))?;
+                    }
                 }
                 Ok(())
             });
@@ -449,12 +564,11 @@ impl FmuModel for FilamentFmu {
     }
 
     fn set_string(&mut self, _: u32, value: &str) -> Result<(), ModelError> {
-        self.adapt.rule =
-            PhaseRule::from_name(value).map_err(|expected| ModelError::InvalidValue {
-                variable: "phase_rule".into(),
-                value: value.to_owned(),
-                expected,
-            })?;
+        self.adapt.rule = Rule::from_name(value).map_err(|expected| ModelError::InvalidValue {
+            variable: "phase_rule".into(),
+            value: value.to_owned(),
+            expected,
+        })?;
         self.interface.mark_stale();
         Ok(())
     }
