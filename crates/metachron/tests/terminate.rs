@@ -294,39 +294,47 @@ fn iqn_ils() -> Box<dyn CouplingAlgorithm> {
 
 #[test]
 fn a_slave_that_reaches_the_end_of_its_last_step_keeps_the_step_under_every_algorithm() {
-    let algorithms: Vec<Box<dyn CouplingAlgorithm>> = vec![
-        Box::new(Jacobi),
-        Box::new(GaussSeidel::new(vec![0, 1])),
-        Box::new(GaussSeidel::new(vec![1, 0])),
-        aitken(),
-        iqn_ils(),
+    let algorithms: Vec<fn() -> Box<dyn CouplingAlgorithm>> = vec![
+        || Box::new(Jacobi),
+        || Box::new(GaussSeidel::new(vec![0, 1])),
+        || Box::new(GaussSeidel::new(vec![1, 0])),
+        aitken,
+        iqn_ils,
     ];
-    for mut algorithm in algorithms {
-        let name = algorithm.name();
-        let (mut sys, _) = system(true);
-        let h = 0.1;
-        for k in 0..2 {
-            let t = f64::from(k) * h;
-            sys.advance_interval(algorithm.as_mut(), t, t + h, None)
+    for make in algorithms {
+        for halve in [None, Some(1e-3)] {
+            let mut algorithm = make();
+            let name = algorithm.name();
+            let (mut sys, _) = system(true);
+            let h = 0.1;
+            for k in 0..2 {
+                let t = f64::from(k) * h;
+                sys.advance_interval(algorithm.as_mut(), t, t + h, halve)
+                    .unwrap();
+                assert_eq!(sys.ended(), None, "{name}, halve {halve:?}: step {k}");
+            }
+            // The third step: a reaches 0.3 s and ends the simulation there; b steps too,
+            // the exchange is done, and the outputs are those at 0.3 s.
+            sys.advance_interval(algorithm.as_mut(), 2.0 * h, 3.0 * h, halve)
                 .unwrap();
-            assert_eq!(sys.ended(), None, "{name}: step {k}");
+            let end = sys.ended().expect("ended");
+            assert_eq!(
+                end,
+                Ended {
+                    instance: 0,
+                    time: 2.0 * h + h,
+                    consistent: true
+                },
+                "{name}, halve {halve:?}"
+            );
+            assert_eq!(sys.counters().steps, 3, "{name}, halve {halve:?}");
+            assert_eq!(sys.counters().rejected_steps, 0, "{name}, halve {halve:?}");
+            assert_eq!(
+                sys.recorded(3.0 * h).unwrap(),
+                &[3.0, 3.0],
+                "{name}, halve {halve:?}"
+            );
         }
-        // The third step: a reaches 0.3 s and ends the simulation there; b steps too, the
-        // exchange is done, and the outputs are those at 0.3 s.
-        sys.advance_interval(algorithm.as_mut(), 2.0 * h, 3.0 * h, None)
-            .unwrap();
-        let end = sys.ended().expect("ended");
-        assert_eq!(
-            end,
-            Ended {
-                instance: 0,
-                time: 2.0 * h + h,
-                consistent: true
-            },
-            "{name}"
-        );
-        assert_eq!(sys.counters().steps, 3, "{name}");
-        assert_eq!(sys.recorded(3.0 * h).unwrap(), &[3.0, 3.0], "{name}");
     }
 }
 
