@@ -631,6 +631,22 @@ impl Scenario {
         }
     }
 
+    /// Replaces `{out}` in every String parameter value by the run's output folder `out`
+    /// (e.g. `snapshot_folder = "{out}/vtk"` of the ASL fluid FMU writes its snapshots beside
+    /// `results.csv`).
+    pub fn set_output_folder(&mut self, out: &Path) {
+        let out = out.display().to_string();
+        for fmu in &mut self.fmus {
+            for value in fmu.parameters.values_mut() {
+                if let toml::Value::String(s) = value
+                    && s.contains("{out}")
+                {
+                    *s = s.replace("{out}", &out);
+                }
+            }
+        }
+    }
+
     /// Two instances that `auto_connect` joined through the cilia interface must have the same
     /// cilia with the same nodes: otherwise the cilia or nodes that one has and the other lacks
     /// would be left silently unconnected (a row of 8 structures on a one-cilium fluid, say).

@@ -623,6 +623,8 @@ pub fn run_to_dir(
     options: &RunOptions,
 ) -> Result<Summary, RunError> {
     std::fs::create_dir_all(out).map_err(out_err(out))?;
+    let mut scenario = scenario;
+    scenario.set_output_folder(out);
     let simulation = Simulation::new(scenario)?;
     for w in simulation.warnings() {
         eprintln!("metachron: warning: {w}");
@@ -645,7 +647,8 @@ pub fn resume_dir(out: &Path, options: &RunOptions) -> Result<Summary, RunError>
     let path = out.join(checkpoint::FILE);
     let checkpoint = Checkpoint::read(&path)?;
     checkpoint::remove_partial(out);
-    let scenario = checkpoint.scenario.load(&path)?;
+    let mut scenario = checkpoint.scenario.load(&path)?;
+    scenario.set_output_folder(out);
     let simulation = Simulation::new(scenario)?;
     for w in simulation.warnings() {
         eprintln!("metachron: warning: {w}");
@@ -707,6 +710,11 @@ fn finish(
     {
         eprintln!("metachron: beat of the first cilium in {}", png.display());
     }
+    if let Some(png) = plot_flux(&csv, out)
+        && options.progress
+    {
+        eprintln!("metachron: volume flux over time in {}", png.display());
+    }
     match error {
         Some(e) => Err(e),
         None => {
@@ -722,6 +730,30 @@ fn finish(
                 }
             }
             Ok(summary)
+        }
+    }
+}
+
+/// Draws every recorded `<instance>.flux_y` (the fluid's volume flux, `docs/interface.md`)
+/// over time into `out/flux.png` when the results hold one. Like the beat plot, a convenience.
+fn plot_flux(results: &Path, out: &Path) -> Option<PathBuf> {
+    let (header, rows) = metachron_plot::read_results(results).ok()?;
+    let series: Vec<(String, Vec<(f64, f64)>)> = header
+        .iter()
+        .enumerate()
+        .filter(|(_, name)| name.ends_with(".flux_y"))
+        .map(|(c, name)| (name.clone(), rows.iter().map(|r| (r[0], r[c])).collect()))
+        .collect();
+    if series.is_empty() {
+        return None;
+    }
+    let png = out.join("flux.png");
+    let title = "volume flux along +y through a plane y = const";
+    match metachron_plot::plot_time_series(&series, title, "flux_y [m3/s]", &png) {
+        Ok(()) => Some(png),
+        Err(e) => {
+            eprintln!("metachron: no flux plot: {e}");
+            None
         }
     }
 }

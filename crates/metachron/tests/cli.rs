@@ -2,7 +2,10 @@
 
 mod common;
 
+use std::path::Path;
 use std::process::Command;
+
+use metachron::Scenario;
 
 fn metachron() -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_metachron"));
@@ -93,6 +96,28 @@ fn run_without_scenario_uses_the_embedded_default() {
     );
     let png = std::fs::read(out.join("beat.png")).unwrap();
     assert_eq!(&png[1..4], b"PNG");
+    // The fluid's flux over time.
+    let png = std::fs::read(out.join("flux.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+}
+
+/// `{out}` in a String parameter stands for the output folder.
+#[test]
+fn out_in_a_string_parameter_is_the_output_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let text = format!(
+        "stop_time = 1.0\nstep = 0.5\n[[fmu]]\nname = \"a\"\npath = \"{}\"\n\
+         parameters = {{ folder = \"{{out}}/snapshots\", k = 1.0 }}\n",
+        common::fmu("Oscillator").display()
+    );
+    let mut scenario = Scenario::from_toml(&text, Path::new("s.toml"), Path::new("/")).unwrap();
+    scenario.set_output_folder(&out);
+    assert_eq!(
+        scenario.fmus[0].parameters["folder"].as_str(),
+        Some(format!("{}/snapshots", out.display()).as_str())
+    );
+    assert_eq!(scenario.fmus[0].parameters["k"].as_float(), Some(1.0));
 }
 
 /// A damper of c = 5000 N.s/m lagged explicitly over steps of 1 ms (c h / m = 5) makes
