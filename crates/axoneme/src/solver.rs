@@ -35,8 +35,8 @@ pub struct NewtonParameters {
     /// Jacobian for the next iteration. `0` is full Newton (a fresh Jacobian every
     /// iteration). Default 0.5: more but cheaper iterations and fewer factorisations than full
     /// Newton, and less wall time on the axoneme's beats (`docs/axoneme.md`, "Speed of one
-    /// beat"). A step that fails with a kept Jacobian is tried again with full Newton before
-    /// it is split. Must lie in [0, 1).
+    /// beat"). A step that fails with a kept Jacobian or with the symmetric part (below) is
+    /// tried again with full Newton on `J` before it is split. Must lie in [0, 1).
     #[serde(default = "default_jacobian_contraction")]
     pub jacobian_contraction: f64,
     /// Newton solves with the symmetric part `(J + Jᵀ)/2` of the tangent (default `true`),
@@ -46,7 +46,12 @@ pub struct NewtonParameters {
     /// and the follower dynein forces. The symmetric part is often
     /// indefinite, and the `LDLᵀ` has no pivoting: where a pivot is zero or the factor grows
     /// beyond 1e6, that factorisation is the LU of `J` instead. The converged state does not
-    /// depend on this choice, only the path to it.
+    /// depend on this choice, only the path to it. Where the skew part of `J` is large
+    /// against the softest modes of the symmetric part (modes without drag and with little
+    /// mass, such as the axoneme's internal ones, which halving the step hardly stiffens),
+    /// Newton with the symmetric part does not contract; a BDF2 step that fails with it is
+    /// therefore tried again with `J` before it is split (`docs/axoneme.md`, "Time
+    /// integration and Newton").
     #[serde(default = "default_symmetric_tangent")]
     pub symmetric_tangent: bool,
 }
@@ -380,8 +385,10 @@ impl Bdf2 {
     }
 
     /// Advance `structure` from time `time` (s) by `step` (s). A step size different from the
-    /// previous one restarts with backward Euler. If Newton fails, the step is split in halves
-    /// (up to 6 levels) before the error is returned; the structure is then left at `time`.
+    /// previous one restarts with backward Euler. If Newton fails with a kept Jacobian or with
+    /// the symmetric part of the tangent, the step is tried again with full Newton on the
+    /// tangent `J`; if that fails, the step is split in halves (up to 6 levels) before the
+    /// error is returned; the structure is then left at `time`.
     pub fn step(&mut self, structure: &mut Structure, time: f64, step: f64) -> Result<SolveReport> {
         positive("step", step)?;
         self.step_split(structure, time, step, 0)
@@ -395,13 +402,12 @@ impl Bdf2 {
         depth: usize,
     ) -> Result<SolveReport> {
         let kept = self.reuse_tangent || self.newton.jacobian_contraction > 0.0;
-        let attempt = match self.try_step(structure, time, step, self.reuse_tangent, kept) {
-            // a kept Jacobian failed: full Newton before splitting
-            Err(AxonemeError::NewtonDiverged { .. }) if kept => {
-                self.try_step(structure, time, step, false, false)
-            }
-            other => other,
-        };
+        let symmetric = self.newton.symmetric_tangent;
+        let mut attempt = self.try_step(structure, time, step, self.reuse_tangent, kept, symmetric);
+        // a kept Jacobian or the symmetric part failed: full Newton on `J` before splitting
+        if (kept || symmetric) && matches!(attempt, Err(AxonemeError::NewtonDiverged { .. })) {
+            attempt = self.try_step(structure, time, step, false, false, false);
+        }
         match attempt {
             Err(AxonemeError::NewtonDiverged { .. }) if depth < 6 => {
                 let start = structure.configuration();
@@ -434,6 +440,7 @@ impl Bdf2 {
         step: f64,
         reuse: bool,
         keep_in_step: bool,
+        symmetric: bool,
     ) -> Result<SolveReport> {
         structure.ensure_dofs();
         let h = step / units::TIME;
@@ -523,7 +530,6 @@ impl Bdf2 {
                 break;
             }
             if refresh {
-                let symmetric = self.newton.symmetric_tangent;
                 if structure
                     .factorise(&asm.values, coeffs, time, symmetric)
                     .is_err()
