@@ -381,6 +381,16 @@ fn two_cilia_phase_lock_under_the_load_rule() {
     // per cycle; a quarter cycle apart the cilium ahead does more than alone, the one behind
     // less, so the one behind speeds up
     let period = 1.0 / airway().active().frequency;
+    let clock = std::time::Instant::now();
+    let rft = ResistiveForceTheory::new(RftConfig::airway()).unwrap();
+    let isolated = airway().isolated_power(&rft, steps).unwrap();
+    println!(
+        "isolated reference: periodic to {:.1e} after {} cycles, {:.1} ms",
+        isolated.change,
+        isolated.cycles,
+        1e3 * clock.elapsed().as_secs_f64()
+    );
+    assert!(isolated.change < 1e-6);
     let alone = reference(&airway(), steps).mean() * period;
     let predict = |lag: f64| {
         let fixed = pair(Rule::Fixed, lag, near, 3, steps, stokeslet);
