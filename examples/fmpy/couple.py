@@ -145,7 +145,10 @@ def main():
             elif v.type == "Boolean":
                 i.fmu.setBoolean([v.valueReference], [bool(value)])
             else:
-                i.fmu.setString([v.valueReference], [str(value)])
+                # As in metachron run: {out} stands for the output folder (here the folder
+                # of the --out file).
+                folder = os.path.dirname(os.path.abspath(args.out))
+                i.fmu.setString([v.valueReference], [str(value).replace("{out}", folder)])
         i.fmu.enterInitializationMode()
     for i in instances:
         i.fmu.exitInitializationMode()
