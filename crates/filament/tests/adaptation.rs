@@ -193,12 +193,24 @@ fn pair(
     steps: usize,
     liquid: Liquid,
 ) -> Vec<Cycle> {
+    pair_at(rule, lag, [0.0, 0.0, spacing], cycles, steps, liquid)
+}
+
+/// [`pair`] with the base of cilium 2 at `base` (cilium 1 at the origin).
+fn pair_at(
+    rule: Rule,
+    lag: f64,
+    base: [f64; 3],
+    cycles: usize,
+    steps: usize,
+    liquid: Liquid,
+) -> Vec<Cycle> {
     let f = airway();
     let mut fluid = StokesletFluid::new(StokesletConfig::airway()).unwrap();
     let rft = ResistiveForceTheory::new(RftConfig::airway()).unwrap();
     let freq = f.active().frequency;
     let dt = 1.0 / (freq * steps as f64);
-    let bases = [[0.0, 0.0, 0.0], [0.0, 0.0, spacing]];
+    let bases = [[0.0, 0.0, 0.0], base];
     let mut states: Vec<FilamentState> = bases
         .iter()
         .enumerate()
@@ -487,4 +499,44 @@ fn two_cilia_phase_lock_under_the_load_rule() {
     );
     assert!((d - dff).abs() < 0.05 * dff && order > 0.8);
     assert!(dh / d > 0.5 && dh / d < 0.7);
+}
+
+/// The load rule on two cilia 10 µm apart along the beat direction (y, the effective stroke;
+/// more than a cilium length, so that a tip never reaches the neighbour): from a quarter cycle
+/// either way the cycle-mean phase difference converges to the same value, not 0: the
+/// downstream cilium locks about 0.32 rad behind, a symplectic lag.
+#[test]
+fn two_cilia_along_the_stroke_lock_at_a_lag_under_the_load_rule() {
+    let (cycles, steps) = (60, 200);
+    let along = [0.0, 10e-6, 0.0];
+    let ends: Vec<f64> = [1.5, -1.5]
+        .into_iter()
+        .map(|lag| {
+            let r = pair_at(
+                Rule::Load(0.5),
+                lag,
+                along,
+                cycles,
+                steps,
+                Liquid::Stokeslet,
+            );
+            let d: Vec<String> = r
+                .iter()
+                .step_by(5)
+                .map(|c| format!("{:.4}", c.mean_dphi))
+                .collect();
+            println!(
+                "along y, 10 um, from {lag}: cycle-mean dphi every 5 cycles {}",
+                d.join(" ")
+            );
+            r[cycles - 1].mean_dphi
+        })
+        .collect();
+    println!(
+        "after {cycles} cycles: {:.4} and {:.4} rad",
+        ends[0], ends[1]
+    );
+    // approached from above and from below: the locked value lies between the two
+    assert!(ends[1] < ends[0] && ends[0] - ends[1] < 0.01);
+    assert!(ends[1] > 0.25 && ends[0] < 0.4);
 }
