@@ -107,7 +107,9 @@ fn flux_follows_the_momentum_balance_and_the_state_restores_bit_for_bit() {
     let outputs =
         |m: &AslFmu| -> Vec<u64> { (0..variables).map(|v| m.get_real(v).to_bits()).collect() };
     let before = outputs(&m);
+    let t_state = std::time::Instant::now();
     let bytes = postcard::to_allocvec(&m).unwrap();
+    let serialize = t_state.elapsed().as_secs_f64();
     let cloned = m.clone();
     // Move on to another instant (the warm start changes), then come back.
     upright(&mut m, 0.9 * omega);
@@ -126,10 +128,22 @@ fn flux_follows_the_momentum_balance_and_the_state_restores_bit_for_bit() {
         state.prepare_outputs().unwrap();
         assert_eq!(before, outputs(&state), "outputs of the {what} state");
         upright(&mut state, 0.9 * omega);
+        let t_next = std::time::Instant::now();
         state.prepare_outputs().unwrap();
+        println!(
+            "the {what} state at the next inputs (solvers built again): {:.1} s",
+            t_next.elapsed().as_secs_f64()
+        );
         assert_eq!(next, outputs(&state), "the {what} state at the next inputs");
     }
-    println!("state: {} bytes serialized", bytes.len());
+    let t_restore = std::time::Instant::now();
+    let _: AslFmu = postcard::from_bytes(&bytes).unwrap();
+    println!(
+        "state: {} bytes serialized in {:.1} us, deserialized in {:.1} us",
+        bytes.len(),
+        serialize * 1e6,
+        t_restore.elapsed().as_secs_f64() * 1e6
+    );
 }
 
 #[test]
