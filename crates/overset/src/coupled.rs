@@ -44,6 +44,7 @@ use metachron_asl::{
 };
 use rayon::prelude::*;
 use std::collections::HashMap;
+use std::time::{Duration, Instant};
 
 /// Tunables of [`QuasiSteadyOverset`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -93,6 +94,42 @@ pub struct OversetSolution {
     pub last_change: f64,
     /// GMRES iterations of the cilium-grid solves, summed over the iterations and the cilia.
     pub stokes_iterations: usize,
+    /// Where the wall time of this solve went.
+    pub timings: OversetTimings,
+}
+
+/// Wall time of the parts of one [`QuasiSteadyOverset::solve`], summed over its Schwarz
+/// iterations, measured with [`std::time::Instant`] around each part (the measurement has no
+/// effect on the results). Parts that run on rayon count their wall time, not the time of
+/// every core; `examples/profile_solve.rs` prints them.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct OversetTimings {
+    /// Cilium-grid generation with its checks (fold, wall cut, overlap across the periodic
+    /// images), in parallel over the cilia.
+    pub grids: Duration,
+    /// Assembly of the cilium-grid Stokes operators and the classification of their boundary
+    /// faces, in parallel over the cilia.
+    pub assembly: Duration,
+    /// Hole cutting ([`crate::cut_holes`]) once, and in every iteration the hole values from
+    /// the cilium grids ([`crate::hole_velocities`]), the list of constraints for the
+    /// background and the Aitken relaxation.
+    pub holes: Duration,
+    /// The background: its reset to rest, and in every iteration its constraints set and one
+    /// step with the holes imposed.
+    pub background: Duration,
+    /// Background -> cilium-grid outer faces (trilinear or tricubic), in parallel over the
+    /// cilia.
+    pub interpolation: Duration,
+    /// The cilium-grid Stokes GMRES solves, in parallel over the cilia.
+    pub cilium_solves: Duration,
+    /// Membrane tractions, their lumping on the interface nodes, and the power (with the
+    /// hole values kept as the next warm start).
+    pub forces: Duration,
+    /// The whole solve.
+    pub total: Duration,
+    /// GMRES iterations of the background's constrained steps, summed over the iterations
+    /// (`Simulation::last_interface_iterations` after each step).
+    pub background_iterations: usize,
 }
 
 /// One cilium's operator, solution and boundary classification (its grid is
@@ -232,12 +269,16 @@ impl QuasiSteadyOverset {
         cilia: &[CentrelineInput<'_>],
         time: f64,
     ) -> Result<OversetSolution, OversetError> {
+        let start = Instant::now();
+        let mut timings = OversetTimings::default();
         let params = self.params;
         let mu = self.viscosity;
         self.background
             .model_mut()
             .restore(&self.rest)
             .expect("the snapshot is of this background");
+        timings.background += start.elapsed();
+        let clock = Instant::now();
         let grids: Vec<CiliumGrid> = cilia
             .par_iter()
             .enumerate()
@@ -245,6 +286,8 @@ impl QuasiSteadyOverset {
             .collect::<Result<_, _>>()?;
         let g = self.background.model().grid().clone();
         check_overlap(&grids, Some([g.length_y(), g.length_z()]))?;
+        timings.grids += clock.elapsed();
+        let clock = Instant::now();
         let nr = params.radial_cells;
         self.bodies = grids
             .par_iter()
@@ -278,7 +321,9 @@ impl QuasiSteadyOverset {
             })
             .collect();
         self.grids = grids;
+        timings.assembly += clock.elapsed();
         let grids = &self.grids;
+        let clock = Instant::now();
         let holes = cut_holes(&g, grids, self.hole_radius);
         let mut speed = cilia
             .iter()
@@ -323,7 +368,9 @@ impl QuasiSteadyOverset {
             .collect();
         let mut residual_old: Vec<f64> = Vec::new();
         let mut omega: f64 = 1.0;
+        timings.holes += clock.elapsed();
         for iteration in 1..=self.settings.max_schwarz_iterations {
+            let clock = Instant::now();
             let imposed: Vec<ImposedVelocity> = holes
                 .iter()
                 .zip(&values)
@@ -333,23 +380,41 @@ impl QuasiSteadyOverset {
                     value,
                 })
                 .collect();
+            timings.holes += clock.elapsed();
+            let clock = Instant::now();
             let sim = &mut self.background;
             sim.model_mut().set_imposed_velocities(imposed)?;
             sim.model_mut().set_time(time - dt);
             sim.step(dt)?;
+            timings.background += clock.elapsed();
+            timings.background_iterations += sim.last_interface_iterations();
             // Background -> cilium-grid outer surfaces; the cilium-grid solves.
+            let clock = Instant::now();
             let velocity = self.background.model().velocity();
             let interpolator = &self.interpolator;
             let settings = self.settings;
-            let results: Vec<Result<usize, OversetError>> = self
+            // The first failure in cilium order, as one pass of interpolation and solve
+            // per cilium would report it: a cilium whose interpolation fails is not solved.
+            let interpolated: Vec<Result<(), OversetError>> = self
                 .bodies
                 .par_iter_mut()
-                .zip(grids.par_iter())
-                .map(|(b, grid)| {
+                .map(|b| {
                     let faces = b.operator.boundary_faces();
                     for &o in &b.outer {
                         b.ub[o] = interpolator.velocity(velocity, faces[o].centre, &wall)?;
                     }
+                    Ok(())
+                })
+                .collect();
+            timings.interpolation += clock.elapsed();
+            let clock = Instant::now();
+            let results: Vec<Result<usize, OversetError>> = self
+                .bodies
+                .par_iter_mut()
+                .zip(grids.par_iter())
+                .zip(interpolated)
+                .map(|((b, grid), interpolated)| {
+                    interpolated?;
                     b.operator
                         .solve(
                             &b.no_force,
@@ -368,9 +433,11 @@ impl QuasiSteadyOverset {
                         })
                 })
                 .collect();
+            timings.cilium_solves += clock.elapsed();
             for r in results {
                 stokes_iterations += r?;
             }
+            let clock = Instant::now();
             let fluid: Vec<[Vec<f64>; 3]> = self
                 .bodies
                 .iter()
@@ -419,7 +486,9 @@ impl QuasiSteadyOverset {
                 .zip(&residual)
                 .for_each(|(h, r)| *h += omega * r);
             residual_old = residual;
+            timings.holes += clock.elapsed();
             if change < self.settings.schwarz_tolerance {
+                let clock = Instant::now();
                 self.warm = holes
                     .iter()
                     .zip(&values)
@@ -457,12 +526,15 @@ impl QuasiSteadyOverset {
                         (grid.lump_on_nodes(&forces), power)
                     })
                     .unzip();
+                timings.forces += clock.elapsed();
+                timings.total = start.elapsed();
                 return Ok(OversetSolution {
                     node_forces,
                     power,
                     schwarz_iterations: iteration,
                     last_change: change,
                     stokes_iterations,
+                    timings,
                 });
             }
         }
