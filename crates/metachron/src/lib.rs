@@ -30,6 +30,8 @@ pub mod checkpoint;
 
 pub mod simulation;
 
+pub mod sweep;
+
 pub use coupling::{
     Aitken, CoupledSystem, CouplingAlgorithm, CouplingError, GaussSeidel, IqnIls, Jacobi,
     StrongCoupling,

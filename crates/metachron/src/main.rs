@@ -58,6 +58,28 @@ enum Command {
         #[arg(long)]
         cilium: Option<String>,
     },
+    /// Runs a scenario once per value of one FMU parameter (in parallel, JOBS at a time) into
+    /// OUT/NN-VALUE/, analyses each run whose results hold cilia, and writes OUT/sweep.csv
+    /// with the analysis figures per value and OUT/sweep-FIGURE.png against the value.
+    Sweep {
+        /// The scenario file.
+        scenario: PathBuf,
+        /// The swept parameter as INSTANCE.PARAMETER, e.g. `cilia.phase_rate`.
+        #[arg(long, short)]
+        parameter: String,
+        /// The values, comma-separated TOML values, e.g. `0.1,0.3,0.5` or `"gradient","load"`.
+        #[arg(long, short, allow_hyphen_values = true)]
+        values: String,
+        /// The output folder.
+        #[arg(long, short, default_value = "sweep")]
+        out: PathBuf,
+        /// Runs at a time (default: the number of cores).
+        #[arg(long, short, value_parser = clap::value_parser!(u64).range(1..))]
+        jobs: Option<u64>,
+        /// No progress lines on stderr.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Analyses the synchrony of the cilia of a run (docs/phase.md): order parameters, the
     /// metachronal wave, flux and power per cycle into DIR/summary.json (key `analysis`),
     /// DIR/kymograph.png and DIR/snapshot.png. `run` does it by itself when the results hold
@@ -153,6 +175,14 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
+        Command::Sweep {
+            scenario,
+            parameter,
+            values,
+            out,
+            jobs,
+            quiet,
+        } => sweep(&scenario, &parameter, &values, &out, jobs, quiet),
         Command::Resume {
             out,
             quiet,
@@ -184,6 +214,54 @@ fn main() -> ExitCode {
                 .map_err(metachron::RunError::from)
                 .and_then(|s| run_to_dir(s, &out, &options));
             report(result, &out)
+        }
+    }
+}
+
+/// `metachron sweep`: the runs, then one line per value.
+fn sweep(
+    scenario: &std::path::Path,
+    parameter: &str,
+    values: &str,
+    out: &std::path::Path,
+    jobs: Option<u64>,
+    quiet: bool,
+) -> ExitCode {
+    let spec = match metachron::sweep::Sweep::parse(parameter, values) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("metachron: error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let jobs = jobs.map_or_else(
+        || std::thread::available_parallelism().map_or(1, usize::from),
+        |j| j as usize,
+    );
+    let options = RunOptions {
+        progress: !quiet,
+        checkpoint_every: None,
+    };
+    let result = Scenario::from_file(scenario)
+        .map_err(metachron::RunError::from)
+        .and_then(|s| metachron::sweep::run_sweep(&s, &spec, out, jobs, &options));
+    match result {
+        Ok(runs) => {
+            let failed = runs.iter().filter(|r| r.loop_seconds.is_none()).count();
+            eprintln!(
+                "metachron: sweep of {parameter} over {} values ({failed} failed); table in {}",
+                runs.len(),
+                out.join("sweep.csv").display()
+            );
+            if failed == 0 {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
+            }
+        }
+        Err(e) => {
+            eprintln!("metachron: error: {e}");
+            ExitCode::FAILURE
         }
     }
 }

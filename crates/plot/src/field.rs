@@ -193,22 +193,42 @@ pub fn plot_time_series(
     y_label: &str,
     file: &Path,
 ) -> Result<(), PlotError> {
+    plot_curves(series, title, "time [s]", y_label, file)
+}
+
+/// Draws the curves `series` (name, points `(x, value)`) with the axes `x_label` and
+/// `y_label` (points and lines, so that a curve of few points reads as such).
+///
+/// # Errors
+/// [`PlotError::Draw`] when there is nothing finite to draw or the PNG cannot be written.
+pub fn plot_curves(
+    series: &[(String, Vec<(f64, f64)>)],
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    file: &Path,
+) -> Result<(), PlotError> {
     let error = draw_error(file);
     let finite = series
         .iter()
         .flat_map(|(_, s)| s.iter())
         .filter(|(t, v)| t.is_finite() && v.is_finite());
-    let (mut t0, mut t1, mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64, 0.0f64);
+    let (mut t0, mut t1) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for &(t, v) in finite {
         (t0, t1, lo, hi) = (t0.min(t), t1.max(t), lo.min(v), hi.max(v));
     }
     if t1 <= t0 {
-        return Err(error(&"fewer than two finite times"));
+        return Err(error(&"fewer than two finite points along x"));
     }
-    if hi <= lo {
-        hi = lo + 1.0;
-    }
-    let pad = 0.05 * (hi - lo);
+    // A constant curve gets a range of a few per cent of its value (or of 1 at zero).
+    let pad = if hi > lo {
+        0.05 * (hi - lo)
+    } else if hi != 0.0 {
+        0.05 * hi.abs()
+    } else {
+        1.0
+    };
     plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular())
         .map_err(|_| error(&"the embedded font does not load"))?;
     let root = BitMapBackend::new(file, (1000, 500)).into_drawing_area();
@@ -222,7 +242,7 @@ pub fn plot_time_series(
         .map_err(|e| error(&e))?;
     chart
         .configure_mesh()
-        .x_desc("time [s]")
+        .x_desc(x_label)
         .y_desc(y_label)
         .label_style(("sans-serif", 15))
         .y_label_formatter(&|v| format!("{v:.2e}"))
@@ -235,6 +255,11 @@ pub fn plot_time_series(
             .map_err(|e| error(&e))?
             .label(name.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        if points.len() <= 40 {
+            chart
+                .draw_series(points.iter().map(|&p| Circle::new(p, 4, style.filled())))
+                .map_err(|e| error(&e))?;
+        }
     }
     if series.len() > 1 {
         chart
@@ -285,7 +310,10 @@ mod tests {
         let message = plot_time_series(&[], "none", "-", &png)
             .unwrap_err()
             .to_string();
-        assert!(message.contains("fewer than two finite times"), "{message}");
+        assert!(
+            message.contains("fewer than two finite points"),
+            "{message}"
+        );
     }
 
     fn tempfile_dir() -> std::path::PathBuf {

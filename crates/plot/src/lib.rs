@@ -6,12 +6,13 @@
 //! its power stroke (tip moving towards +y) in red, in its recovery stroke in blue.
 //!
 //! [`plot_flow_plane`] draws a velocity field in a plane (speed as colour, arrows, the
-//! centrelines over it); [`plot_time_series`] draws quantities over time (e.g. `flux_y`).
+//! centrelines over it); [`plot_time_series`] draws quantities over time (e.g. `flux_y`),
+//! [`plot_curves`] against any variable.
 #![forbid(unsafe_code)]
 
 mod field;
 
-pub use field::{PlaneField, plot_flow_plane, plot_time_series};
+pub use field::{PlaneField, plot_curves, plot_flow_plane, plot_time_series};
 
 use std::path::{Path, PathBuf};
 
