@@ -87,6 +87,14 @@ fn bench(c: &mut Criterion) {
             b.iter(|| StokesOperator::new(black_box(h), 0.0, 1e-3))
         });
         for tolerance in [1e-8, OversetSettings::default().stokes_tolerance] {
+            let mut ub = ub0.clone();
+            let mut state = StokesState::zeros(h.cell_count());
+            let iterations = operator
+                .solve(&no_force, &mut ub, &outer, &mut state, tolerance, 2000)
+                .expect("converges");
+            println!(
+                "{label}: a cilium-grid solve from rest to {tolerance:e}: {iterations} GMRES iterations"
+            );
             group.bench_function(
                 format!("{label}: cilium solve, GMRES from rest to {tolerance:e}"),
                 |b| {
