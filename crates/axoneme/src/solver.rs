@@ -35,8 +35,8 @@ pub struct NewtonParameters {
     /// Jacobian for the next iteration. `0` is full Newton (a fresh Jacobian every
     /// iteration). Default 0.5: more but cheaper iterations and fewer factorisations than full
     /// Newton, and less wall time on the axoneme's beats (`docs/axoneme.md`, "Speed of one
-    /// beat"). A step that fails with a kept Jacobian or with the symmetric part (below) is
-    /// tried again with full Newton on `J` before it is split. Must lie in [0, 1).
+    /// beat"). A step that fails with a kept Jacobian is tried again with full Newton before
+    /// it is split. Must lie in [0, 1).
     #[serde(default = "default_jacobian_contraction")]
     pub jacobian_contraction: f64,
     /// Newton solves with the symmetric part `(J + Jᵀ)/2` of the tangent (default `true`),
@@ -49,8 +49,8 @@ pub struct NewtonParameters {
     /// depend on this choice, only the path to it. Where the skew part of `J` is large
     /// against the softest modes of the symmetric part (modes without drag and with little
     /// mass, such as the axoneme's internal ones, which halving the step hardly stiffens),
-    /// Newton with the symmetric part does not contract; a BDF2 step that fails with it is
-    /// therefore tried again with `J` before it is split (`docs/axoneme.md`, "Time
+    /// Newton with the symmetric part does not contract; a BDF2 step that fails with it down
+    /// to its smallest split is therefore tried again with `J` (`docs/axoneme.md`, "Time
     /// integration and Newton").
     #[serde(default = "default_symmetric_tangent")]
     pub symmetric_tangent: bool,
@@ -385,42 +385,60 @@ impl Bdf2 {
     }
 
     /// Advance `structure` from time `time` (s) by `step` (s). A step size different from the
-    /// previous one restarts with backward Euler. If Newton fails with a kept Jacobian or with
-    /// the symmetric part of the tangent, the step is tried again with full Newton on the
-    /// tangent `J`; if that fails, the step is split in halves (up to 6 levels) before the
-    /// error is returned; the structure is then left at `time`.
+    /// previous one restarts with backward Euler. If Newton fails with a kept Jacobian, the
+    /// step is tried again with full Newton; if that fails, the step is split in halves (up to
+    /// 6 levels). Where all of that fails with the symmetric part of the tangent, the whole
+    /// step is tried again the same way with Newton on the tangent `J` (so that a run that
+    /// converges with the symmetric part takes exactly its path) before the error is
+    /// returned; the structure is then left at `time`.
     pub fn step(&mut self, structure: &mut Structure, time: f64, step: f64) -> Result<SolveReport> {
         positive("step", step)?;
-        self.step_split(structure, time, step, 0)
+        let symmetric = self.newton.symmetric_tangent;
+        match self.step_split(structure, time, step, 0, symmetric) {
+            // Newton with the symmetric part failed down to the smallest split: the whole step
+            // again with Newton on `J` (the structure is back at `time`)
+            Err(AxonemeError::NewtonDiverged { .. }) if symmetric => {
+                self.step_split(structure, time, step, 0, false)
+            }
+            other => other,
+        }
     }
 
+    /// One step with Newton on the symmetric part of the tangent where `symmetric`, else on
+    /// `J`: a kept Jacobian that fails is replaced by full Newton, then the step is split.
     fn step_split(
         &mut self,
         structure: &mut Structure,
         time: f64,
         step: f64,
         depth: usize,
+        symmetric: bool,
     ) -> Result<SolveReport> {
         let kept = self.reuse_tangent || self.newton.jacobian_contraction > 0.0;
-        let symmetric = self.newton.symmetric_tangent;
         let mut attempt = self.try_step(structure, time, step, self.reuse_tangent, kept, symmetric);
-        // a kept Jacobian or the symmetric part failed: full Newton on `J` before splitting
-        if (kept || symmetric) && matches!(attempt, Err(AxonemeError::NewtonDiverged { .. })) {
-            attempt = self.try_step(structure, time, step, false, false, false);
+        // a kept Jacobian failed: full Newton before splitting
+        if kept && matches!(attempt, Err(AxonemeError::NewtonDiverged { .. })) {
+            attempt = self.try_step(structure, time, step, false, false, symmetric);
         }
         match attempt {
             Err(AxonemeError::NewtonDiverged { .. }) if depth < 6 => {
                 let start = structure.configuration();
                 let v = structure.gather_velocity();
                 let history = self.history.clone();
-                let first = self.step_split(structure, time, 0.5 * step, depth + 1);
+                let first = self.step_split(structure, time, 0.5 * step, depth + 1, symmetric);
                 let second = first.and_then(|a| {
-                    self.step_split(structure, time + 0.5 * step, 0.5 * step, depth + 1)
-                        .map(|b| SolveReport {
-                            iterations: a.iterations + b.iterations,
-                            factorisations: a.factorisations + b.factorisations,
-                            ..b
-                        })
+                    self.step_split(
+                        structure,
+                        time + 0.5 * step,
+                        0.5 * step,
+                        depth + 1,
+                        symmetric,
+                    )
+                    .map(|b| SolveReport {
+                        iterations: a.iterations + b.iterations,
+                        factorisations: a.factorisations + b.factorisations,
+                        ..b
+                    })
                 });
                 if second.is_err() {
                     structure.restore(&start);

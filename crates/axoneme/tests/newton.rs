@@ -31,8 +31,13 @@ fn stroke_fit() -> DyneinForcing {
 }
 
 /// The stroke fit steps through the start of the effective stroke with the default Newton
-/// settings (the symmetric part first, `J` where it fails), and lands where full Newton on
-/// `J` alone lands.
+/// settings (the symmetric part, split down to 1/64 of a step, then the whole step again on
+/// `J`), and lands where full Newton on `J` alone lands, within the time-discretization error
+/// of the grid: the two runs split different steps, each where its Newton matrix needs it, so
+/// they integrate on slightly different time grids. The bound, 1e-4 L, is a fifth of the
+/// change of the fitted beat's RMS error between 40 and 80 steps per beat (5.6e-4 L,
+/// `docs/axoneme.md`, "Result"). Half the step is no reference here: at 160 steps per beat
+/// Newton fails at t = 0.01996 s on `J` as with the default settings.
 #[test]
 fn stroke_fit_steps_through_the_start_of_the_effective_stroke() {
     let config = AxonemeConfig::paper();
@@ -71,13 +76,17 @@ fn stroke_fit_steps_through_the_start_of_the_effective_stroke() {
     );
     let diff = (tip - tip_j).norm();
     println!(
-        "tip at t = {:.4e} s: ({:.6e}, {:.6e}) m; default Newton against full Newton on J: {diff:.2e} m",
+        "tip at t = {:.4e} s: ({:.6e}, {:.6e}) m; default Newton against full Newton on J: \
+         {diff:.2e} m ({:.2e} L)",
         steps as f64 * dt,
         tip.x,
-        tip.y
+        tip.y,
+        diff / l
     );
-    // each step converged to 1e-12 m
-    assert!(diff < 1e-11, "default and full Newton differ by {diff:e} m");
+    assert!(
+        diff < 1e-4 * l,
+        "default and full Newton differ by {diff:e} m"
+    );
     // the tip has moved well away from the start (the beat is under way)
     assert!(tip.x.abs() > 0.1 * l, "tip x {:e} m", tip.x);
 }
