@@ -19,7 +19,7 @@
 mod common;
 
 use metachron_overset::OversetSolution;
-use metachron_overset::coupled::OversetTimings;
+use metachron_overset::OversetTimings;
 
 fn vm_hwm() -> String {
     std::fs::read_to_string("/proc/self/status")

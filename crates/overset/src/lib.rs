@@ -43,7 +43,7 @@ pub use centreline::{CentrelineInput, CubicSpline, SampledCentreline, V3};
 pub use cilium_grid::{
     CiliumGrid, CiliumGridParameters, LogicalPoint, OverlapRule, advance_all, check_overlap,
 };
-pub use coupled::{OversetSettings, OversetSolution, QuasiSteadyOverset};
+pub use coupled::{OversetSettings, OversetSolution, OversetTimings, QuasiSteadyOverset};
 pub use diffusion::{BoundaryFace, CsrMatrix, DiffusionOperator, boundary_faces};
 pub use error::OversetError;
 pub use geometry::HexGrid;
