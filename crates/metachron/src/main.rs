@@ -126,7 +126,7 @@ fn several_cilia(results: &std::path::Path) -> bool {
 }
 
 fn plot(results: &std::path::Path, out: &std::path::Path, cilium: Option<String>) -> ExitCode {
-    let drawn = metachron_plot::read_results(results).and_then(|(header, _)| {
+    let drawn = metachron_plot::read_results(results).and_then(|(header, rows)| {
         let prefixes = metachron_plot::cilia_in(&header);
         let prefix =
             match cilium {
@@ -145,7 +145,7 @@ fn plot(results: &std::path::Path, out: &std::path::Path, cilium: Option<String>
                     }
                 })?,
             };
-        let frames = metachron_plot::beat_frames(results, &prefix, 24)?;
+        let frames = metachron_plot::beat_frames_of(results, &header, &rows, &prefix, 24)?;
         metachron_plot::plot_beat(&frames, &format!("{prefix}: last beat cycle"), out)
     });
     match drawn {

@@ -705,15 +705,18 @@ fn finish(
     );
     let json = out.join("summary.json");
     summary.write(&json).map_err(out_err(&json))?;
-    if let Some(png) = plot_beat(&csv, out)
-        && options.progress
-    {
-        eprintln!("metachron: beat of the first cilium in {}", png.display());
-    }
-    if let Some(png) = plot_flux(&csv, out)
-        && options.progress
-    {
-        eprintln!("metachron: volume flux over time in {}", png.display());
+    // The plots read the results once.
+    if let Ok((header, rows)) = metachron_plot::read_results(&csv) {
+        if let Some(png) = plot_beat(&csv, &header, &rows, out)
+            && options.progress
+        {
+            eprintln!("metachron: beat of the first cilium in {}", png.display());
+        }
+        if let Some(png) = plot_flux(&header, &rows, out)
+            && options.progress
+        {
+            eprintln!("metachron: volume flux over time in {}", png.display());
+        }
     }
     match error {
         Some(e) => Err(e),
@@ -736,8 +739,7 @@ fn finish(
 
 /// Draws every recorded `<instance>.flux_y` (the fluid's volume flux, `docs/interface.md`)
 /// over time into `out/flux.png` when the results hold one. Like the beat plot, a convenience.
-fn plot_flux(results: &Path, out: &Path) -> Option<PathBuf> {
-    let (header, rows) = metachron_plot::read_results(results).ok()?;
+fn plot_flux(header: &[String], rows: &[Vec<f64>], out: &Path) -> Option<PathBuf> {
     let series: Vec<(String, Vec<(f64, f64)>)> = header
         .iter()
         .enumerate()
@@ -761,17 +763,17 @@ fn plot_flux(results: &Path, out: &Path) -> Option<PathBuf> {
 /// Draws the centreline of the first cilium over its last beat cycle into `out/beat.png` when
 /// the results hold one (paper Fig. 4). A plot is a convenience: when it cannot be drawn, the
 /// run still succeeds and the reason is printed.
-fn plot_beat(results: &Path, out: &Path) -> Option<PathBuf> {
-    let header = metachron_plot::read_results(results).ok()?.0;
-    let prefix = metachron_plot::cilia_in(&header).into_iter().next()?;
+fn plot_beat(results: &Path, header: &[String], rows: &[Vec<f64>], out: &Path) -> Option<PathBuf> {
+    let prefix = metachron_plot::cilia_in(header).into_iter().next()?;
     let png = out.join("beat.png");
-    let drawn = metachron_plot::beat_frames(results, &prefix, 24).and_then(|frames| {
-        metachron_plot::plot_beat(
-            &frames,
-            &format!("{prefix}: last beat cycle (red: effective stroke, blue: recovery)"),
-            &png,
-        )
-    });
+    let drawn =
+        metachron_plot::beat_frames_of(results, header, rows, &prefix, 24).and_then(|frames| {
+            metachron_plot::plot_beat(
+                &frames,
+                &format!("{prefix}: last beat cycle (red: effective stroke, blue: recovery)"),
+                &png,
+            )
+        });
     match drawn {
         Ok(()) => Some(png),
         Err(e) => {

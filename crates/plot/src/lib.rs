@@ -93,6 +93,18 @@ pub fn read_results(file: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), PlotErr
 /// (`<prefix>.phase`, which advances by 2 pi a cycle); without it the whole record is used.
 pub fn beat_frames(file: &Path, prefix: &str, count: usize) -> Result<Vec<Frame>, PlotError> {
     let (header, rows) = read_results(file)?;
+    beat_frames_of(file, &header, &rows, prefix, count)
+}
+
+/// [`beat_frames`] of results already read by [`read_results`] from `file` (named in
+/// errors).
+pub fn beat_frames_of(
+    file: &Path,
+    header: &[String],
+    rows: &[Vec<f64>],
+    prefix: &str,
+    count: usize,
+) -> Result<Vec<Frame>, PlotError> {
     let column = |name: &str| header.iter().position(|c| c == name);
     let mut nodes = Vec::new();
     for j in 1.. {
