@@ -1,9 +1,13 @@
 //! One evaluation of the Stokeslet fluid (mobility assembly, Cholesky, the local resistance
-//! of either kind and the forces) for rows of 8 and 64 upright, bent cilia of 21 nodes, 2 um apart along z:
+//! of either kind and the forces) for rows of 8 and 64 upright, bent cilia of 21 nodes, 2 um
+//! apart along z; and by conjugate gradients (isolated-cilium R), exact for 8 and 64 and with
+//! the coarse far field for 64 and 256:
 //! `cargo bench -p metachron-stokeslet --bench solve`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use metachron_stokeslet::{CiliumLoads, ResistanceEstimate, StokesletConfig, StokesletFluid, Vec3};
+use metachron_stokeslet::{
+    CiliumLoads, FarField, ResistanceEstimate, Solver, StokesletConfig, StokesletFluid, Vec3,
+};
 
 fn cilia(count: usize) -> (Vec<Vec<Vec3>>, Vec<Vec<Vec3>>) {
     let ds = 7e-6 / 20.0;
@@ -45,6 +49,54 @@ fn bench(c: &mut Criterion) {
                 b.iter(|| fluid.evaluate(&positions, &velocities, &mut out).unwrap())
             });
         }
+    }
+    for (count, far_field) in [
+        (8, None),
+        (64, None),
+        (
+            64,
+            Some(FarField {
+                distance: 10e-6,
+                group: 4,
+            }),
+        ),
+        (
+            256,
+            Some(FarField {
+                distance: 10e-6,
+                group: 4,
+            }),
+        ),
+    ] {
+        let (positions, velocities) = cilia(count);
+        let config = StokesletConfig {
+            resistance: ResistanceEstimate::IsolatedCilium,
+            solver: Solver::ConjugateGradients {
+                tolerance: 1e-8,
+                max_iterations: 200,
+                far_field,
+            },
+            ..StokesletConfig::airway()
+        };
+        let mut fluid = StokesletFluid::new(config).unwrap();
+        let mut out = vec![CiliumLoads::zeros(21); count];
+        fluid.evaluate(&positions, &velocities, &mut out).unwrap();
+        let far = match far_field {
+            Some(f) => format!(
+                "far field beyond {:.0} um in groups of {}",
+                f.distance * 1e6,
+                f.group
+            ),
+            None => "exact".to_string(),
+        };
+        println!(
+            "{count} cilia, {far}: {} iterations to 1e-8",
+            fluid.iterations()
+        );
+        group.bench_function(
+            format!("{count} cilia x 21 nodes, conjugate gradients to 1e-8, {far}"),
+            |b| b.iter(|| fluid.evaluate(&positions, &velocities, &mut out).unwrap()),
+        );
     }
     group.finish();
 }

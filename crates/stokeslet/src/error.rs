@@ -92,4 +92,11 @@ pub enum StokesletError {
         /// Node, 0-based.
         node: usize,
     },
+    /// The conjugate-gradient solve did not reach its tolerance
+    /// ([`crate::Solver::ConjugateGradients`]).
+    #[error(
+        "the mobility solve did not converge: {0}; raise `max_iterations` or `tolerance` in \
+         [stokeslet.solver.conjugate-gradients], or use solver = \"cholesky\""
+    )]
+    NotConverged(#[from] crate::iterative::NotConverged),
 }

@@ -38,6 +38,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::StokesletError;
+use crate::iterative::{CiliumBlocks, ConjugateGradients, Solver};
 use crate::kernel::{Mat3, Vec3};
 use crate::mobility::MobilitySolver;
 use crate::periodic::Periodicity;
@@ -61,6 +62,11 @@ pub enum ResistanceEstimate {
     CiliumTranslation,
     /// The exact slope of the node's force in its own velocity, $(M^{-1})_{jj}$.
     OwnSlope,
+    /// The force on the node when its cilium translates alone above the wall, the other
+    /// cilia absent: $\mathrm{sym}\sum_{k \in c}(M_{cc}^{-1})_{jk}$ from the cilium's own
+    /// block. It needs no solve with the whole matrix (the one `R` of
+    /// [`Solver::ConjugateGradients`]); the shielding by the neighbours is left to `Frest`.
+    IsolatedCilium,
 }
 
 /// Configuration of the Stokeslet fluid (serde, `deny_unknown_fields`).
@@ -78,6 +84,8 @@ pub struct StokesletConfig {
     pub resistance: ResistanceEstimate,
     /// Periodicity along the wall; absent: a single array on an unbounded wall (preset).
     pub periodic: Option<Periodicity>,
+    /// How the mobility problem is solved. Preset: `Cholesky` (`solver = "cholesky"`).
+    pub solver: Solver,
 }
 
 impl StokesletConfig {
@@ -89,6 +97,7 @@ impl StokesletConfig {
             regularization_ratio: SLENDER_BODY_RATIO,
             resistance: ResistanceEstimate::CiliumTranslation,
             periodic: None,
+            solver: Solver::Cholesky,
         }
     }
 }
@@ -128,6 +137,12 @@ pub struct StokesletFluid {
     velocities: Vec<Vec3>,
     strengths: Vec<Vec3>,
     blocks: Vec<Mat3>,
+    /// The cilia's own blocks (the preconditioner and the isolated-cilium `R`).
+    cilium_blocks: CiliumBlocks,
+    /// The iterative solver, with [`Solver::ConjugateGradients`].
+    iterative: Option<ConjugateGradients>,
+    /// $8\pi\mu v$, flat (iterative solve).
+    rhs: Vec<f64>,
 }
 
 impl StokesletFluid {
@@ -146,12 +161,66 @@ impl StokesletFluid {
                 });
             }
         }
+        let iterative = match config.solver {
+            Solver::Cholesky => None,
+            Solver::ConjugateGradients {
+                tolerance,
+                max_iterations,
+                far_field,
+            } => {
+                if let Some(f) = far_field {
+                    if !(f.distance.is_finite() && f.distance >= 0.0) {
+                        return Err(StokesletError::InvalidParameter {
+                            name: "solver.far_field.distance",
+                            value: f.distance,
+                            reason: "must be finite and not negative",
+                        });
+                    }
+                    if f.group == 0 {
+                        return Err(StokesletError::InvalidParameter {
+                            name: "solver.far_field.group",
+                            value: 0.0,
+                            reason: "must be at least 1 node",
+                        });
+                    }
+                }
+                if !(tolerance.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
+                    return Err(StokesletError::InvalidParameter {
+                        name: "solver.tolerance",
+                        value: tolerance,
+                        reason: "must lie in (0, 1)",
+                    });
+                }
+                if max_iterations == 0 {
+                    return Err(StokesletError::InvalidParameter {
+                        name: "solver.max_iterations",
+                        value: 0.0,
+                        reason: "must be at least 1",
+                    });
+                }
+                if config.resistance != ResistanceEstimate::IsolatedCilium {
+                    return Err(StokesletError::InvalidParameter {
+                        name: "resistance",
+                        value: f64::NAN,
+                        reason: "the conjugate-gradients solver needs resistance = \
+                                 \"isolated-cilium\" (the other estimates need the whole \
+                                 inverse of the mobility matrix)",
+                    });
+                }
+                Some(ConjugateGradients::new(
+                    tolerance,
+                    max_iterations,
+                    far_field,
+                ))
+            }
+        };
         let solver = MobilitySolver::new(
             config.viscosity,
             config.regularization_ratio * config.radius,
             config.periodic.as_ref(),
         )?;
         Ok(Self {
+            cilium_blocks: CiliumBlocks::new(config.viscosity),
             config,
             solver,
             owner: Vec::new(),
@@ -160,7 +229,14 @@ impl StokesletFluid {
             velocities: Vec::new(),
             strengths: Vec::new(),
             blocks: Vec::new(),
+            iterative,
+            rhs: Vec::new(),
         })
+    }
+
+    /// Iterations of the last iterative solve (0 with [`Solver::Cholesky`]).
+    pub fn iterations(&self) -> usize {
+        self.iterative.as_ref().map_or(0, |cg| cg.iterations())
     }
 
     /// The configuration.
@@ -234,8 +310,22 @@ impl StokesletFluid {
         }
         let eps = self.regularization();
         let lattice = self.solver.lattice();
+        // Two cilia whose bounding spheres are more than eps apart (nearest images) cannot
+        // have nodes closer than eps: only the other pairs are searched node by node.
+        let spheres: Vec<(Vec3, f64)> = positions.iter().map(|p| bounding_sphere(p)).collect();
+        let self_images = lattice.shortest_period().is_finite();
         for (a, pa) in positions.iter().enumerate() {
             for (b, pb) in positions.iter().enumerate().skip(a) {
+                if a == b && !self_images {
+                    continue;
+                }
+                if a != b {
+                    let ((ca, ra), (cb, rb)) = (spheres[a], spheres[b]);
+                    let (image, _) = lattice.nearest_image(ca, cb);
+                    if distance(ca, image) - ra - rb > eps {
+                        continue;
+                    }
+                }
                 for (ja, &xa) in pa.iter().enumerate() {
                     for (jb, &xb) in pb.iter().enumerate() {
                         if a == b && jb <= ja {
@@ -293,19 +383,46 @@ impl StokesletFluid {
         self.strengths.resize(n, [0.0; 3]);
         self.blocks.resize(n, [[0.0; 3]; 3]);
         if n > 0 {
-            self.solver.factor(&self.points).map_err(|e| {
-                let (cilium, node) = self.owner[e.point];
+            self.groups.clear();
+            self.groups.extend(self.owner.iter().map(|&(c, _)| c));
+            let owner = &self.owner;
+            let not_pd = |e: crate::NotPositiveDefinite| {
+                let (cilium, node) = owner[e.point];
                 StokesletError::NotPositiveDefinite { cilium, node }
-            })?;
-            self.solver.solve(&self.velocities, &mut self.strengths);
+            };
+            let eps = self.solver.regularization();
+            let needs_blocks = self.iterative.is_some()
+                || self.config.resistance == ResistanceEstimate::IsolatedCilium;
+            if needs_blocks {
+                self.cilium_blocks
+                    .factor(self.solver.lattice(), eps, &self.points, &self.groups)
+                    .map_err(not_pd)?;
+            }
+            if let Some(cg) = self.iterative.as_mut() {
+                let scale = 8.0 * std::f64::consts::PI * self.config.viscosity;
+                self.rhs.clear();
+                self.rhs
+                    .extend(self.velocities.as_flattened().iter().map(|v| v * scale));
+                cg.assemble(self.solver.lattice(), eps, &self.points, &self.groups);
+                cg.solve(
+                    &self.cilium_blocks,
+                    &self.rhs,
+                    self.strengths.as_flattened_mut(),
+                )?;
+            } else {
+                self.solver.factor(&self.points).map_err(not_pd)?;
+                self.solver.solve(&self.velocities, &mut self.strengths);
+            }
             match self.config.resistance {
                 ResistanceEstimate::CiliumTranslation => {
-                    self.groups.clear();
-                    self.groups.extend(self.owner.iter().map(|&(c, _)| c));
                     self.solver
                         .translation_resistance(&self.groups, &mut self.blocks);
                 }
                 ResistanceEstimate::OwnSlope => self.solver.resistance_blocks(&mut self.blocks),
+                ResistanceEstimate::IsolatedCilium => {
+                    self.cilium_blocks
+                        .isolated_translation_resistance(&mut self.blocks);
+                }
             }
         }
         for o in out.iter_mut() {
@@ -343,6 +460,19 @@ impl StokesletFluid {
     }
 }
 
-fn distance(a: Vec3, b: Vec3) -> f64 {
+/// The mean of `points` and the largest distance from it.
+pub(crate) fn bounding_sphere(points: &[Vec3]) -> (Vec3, f64) {
+    let n = points.len().max(1) as f64;
+    let mut c = [0.0; 3];
+    for x in points {
+        for (ca, xa) in c.iter_mut().zip(x) {
+            *ca += xa / n;
+        }
+    }
+    let r = points.iter().map(|x| distance(*x, c)).fold(0.0, f64::max);
+    (c, r)
+}
+
+pub(crate) fn distance(a: Vec3, b: Vec3) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }

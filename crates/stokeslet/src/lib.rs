@@ -13,6 +13,8 @@
 //! - [`mobility`]: the dense mobility matrix of a set of points, its Cholesky solve and two
 //!   local resistances (a group's translation drag, the diagonal blocks of the resistance
 //!   matrix);
+//! - [`iterative`]: conjugate gradients on the same system for arrays of many cilia,
+//!   preconditioned by each cilium's own block, and the resistance of a cilium alone;
 //! - [`fluid`]: the cilia interface (`docs/interface.md`): F, Frest, R and flux_y of an
 //!   array of cilia, with the checks of its inputs;
 //! - [`error`]: the structured errors.
@@ -22,12 +24,14 @@
 
 pub mod error;
 pub mod fluid;
+pub mod iterative;
 pub mod kernel;
 pub mod mobility;
 pub mod periodic;
 
 pub use error::StokesletError;
 pub use fluid::{CiliumLoads, ResistanceEstimate, StokesletConfig, StokesletFluid};
+pub use iterative::{FarField, NotConverged, Solver};
 pub use kernel::{Mat3, Vec3};
 pub use mobility::{MobilitySolver, NotPositiveDefinite};
 pub use periodic::Periodicity;

@@ -344,7 +344,7 @@ impl MobilitySolver {
 }
 
 /// Whether a symmetric 3x3 matrix is positive definite (leading minors).
-fn positive_definite(r: &Mat3) -> bool {
+pub(crate) fn positive_definite(r: &Mat3) -> bool {
     let m2 = r[0][0] * r[1][1] - r[0][1] * r[1][0];
     r[0][0] > 0.0 && m2 > 0.0 && det3(r) > 0.0
 }
@@ -355,7 +355,7 @@ fn det3(m: &Mat3) -> f64 {
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
-fn invert3(m: &Mat3) -> Mat3 {
+pub(crate) fn invert3(m: &Mat3) -> Mat3 {
     let d = det3(m);
     let c = |i: usize, j: usize| {
         let (i1, i2) = ((i + 1) % 3, (i + 2) % 3);

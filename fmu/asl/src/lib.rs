@@ -49,7 +49,9 @@ use metachron_overset::{
     CentrelineInput, CiliumGridParameters, Interpolation, OverlapRule, OversetSettings,
     OversetSolution, QuasiSteadyOverset, write_cilium_vtk,
 };
-use metachron_stokeslet::{CiliumLoads, ResistanceEstimate, StokesletConfig, StokesletFluid};
+use metachron_stokeslet::{
+    CiliumLoads, ResistanceEstimate, Solver, StokesletConfig, StokesletFluid,
+};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -177,6 +179,7 @@ impl Config {
             regularization_ratio: self.overset.resistance_regularization_ratio,
             resistance: ResistanceEstimate::CiliumTranslation,
             periodic: None,
+            solver: Solver::Cholesky,
         })
         .map_err(|e| ModelError::Config {
             file: "config.toml".into(),
