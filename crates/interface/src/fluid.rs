@@ -297,12 +297,7 @@ mod tests {
     use super::*;
 
     fn geometry() -> Geometry {
-        Geometry {
-            count: 2,
-            spacing: 2e-6,
-            length: 7e-6,
-            segments: 4,
-        }
+        Geometry::along_y(2, 2e-6, 7e-6, 4)
     }
 
     /// Value reference of `cilium[i].field[j,a]` (0-based) in the layout of 5 nodes.

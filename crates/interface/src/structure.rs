@@ -136,11 +136,7 @@ mod tests {
 
     #[test]
     fn reads_and_writes_its_fields_in_any_layout() {
-        let row = Row {
-            count: 2,
-            spacing: 2e-6,
-            phase_lag: 0.5,
-        };
+        let row = Row::along_y(2, 2e-6, 0.5);
         let layout = CiliaLayout::new(
             2,
             3,
@@ -202,11 +198,7 @@ mod tests {
 
     #[test]
     fn start_resistance_on_every_cilium() {
-        let row = Row {
-            count: 2,
-            spacing: 1.0,
-            phase_lag: 0.0,
-        };
+        let row = Row::along_y(2, 1.0, 0.0);
         let r = [
             [[1.0, 2.0, 3.0], [4.0, 5.0, 6.0], [7.0, 8.0, 9.0]],
             [[0.5; 3]; 3],
