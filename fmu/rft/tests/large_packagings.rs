@@ -1,0 +1,92 @@
+//! The large packagings (rows of 64 and 256 along z, the 16 x 16 array) have no checked-in
+//! model description (`large` in Cargo.toml: 10 to 41 MB). Their generated descriptions are
+//! compared, line by line, with the one predicted from the checked-in row of 8 (reviewed and
+//! blessed) and the lattice of their `[geometry]` keys written out here: node j of cilium m
+//! starts at `(j L / N_s, (m / columns) spacing, (m mod columns) column_spacing)`.
+#[path = "../../filament/tests/support/predicted.rs"]
+mod predicted;
+
+use predicted::{Target, assert_same, predict};
+use std::path::Path;
+
+/// `(count, columns, spacing, column_spacing)` of each large packaging, from its config's
+/// comments (not read from the file under test).
+const LARGE: [(&str, &str, usize, usize, f64, f64); 3] = [
+    ("row64", "RftRow64", 64, 64, 2.0e-6, 2.0e-6),
+    ("row256", "RftRow256", 256, 256, 2.0e-6, 2.0e-6),
+    ("array16x16", "RftArray16x16", 256, 16, 10.0e-6, 2.0e-6),
+];
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn row8() -> String {
+    std::fs::read_to_string(root().join("../../modelDescription/RftRow8.xml")).unwrap()
+}
+
+fn generated(dir: &str) -> String {
+    metachron_fmi::describe::<rft_fmu::RftFmu>(Some(&root().join("resources").join(dir)))
+        .unwrap()
+        .xml
+}
+
+/// Whether `rest` is `r[j,a]` with this component `a`.
+fn position(rest: &str, a: &str) -> bool {
+    rest.strip_prefix("r[")
+        .and_then(|r| r.strip_suffix(']'))
+        .and_then(|r| r.split_once(','))
+        .is_some_and(|(_, c)| c == a)
+}
+
+/// The predictor reproduces the row of 8 from its first cilium (bases 2 um apart along y),
+/// so a difference below is the large packaging's, not the predictor's.
+#[test]
+fn the_prediction_of_the_row_of_8_is_its_checked_in_description() {
+    let start = |k: usize, rest: &str| position(rest, "2").then_some(k as f64 * 2.0e-6);
+    let text = row8();
+    let target = Target {
+        count: 8,
+        header: &[],
+        start: &start,
+    };
+    assert_same("RftRow8", &text, &predict(&text, &target));
+}
+
+#[test]
+fn large_packagings_are_the_row_of_8_extended() {
+    let text = row8();
+    for (dir, id, count, columns, spacing, column_spacing) in LARGE {
+        let start = |k: usize, rest: &str| {
+            if position(rest, "2") {
+                Some((k / columns) as f64 * spacing)
+            } else if position(rest, "3") {
+                Some((k % columns) as f64 * column_spacing)
+            } else {
+                None
+            }
+        };
+        let on = format!("on {count} cilia");
+        let target = Target {
+            count,
+            header: &[("RftRow8", id), ("on 8 cilia", &on)],
+            start: &start,
+        };
+        assert_same(id, &generated(dir), &predict(&text, &target));
+    }
+}
+
+/// Every packaging Cargo.toml lists as `large` is one of those compared above.
+#[test]
+fn every_large_packaging_is_compared() {
+    let manifest: toml::Value =
+        toml::from_str(&std::fs::read_to_string(root().join("Cargo.toml")).unwrap()).unwrap();
+    let large: Vec<&str> = manifest["package"]["metadata"]["fmu"]["large"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d.as_str().unwrap().trim_start_matches("resources/"))
+        .collect();
+    let compared: Vec<&str> = LARGE.iter().map(|l| l.0).collect();
+    assert_eq!(large, compared);
+}
