@@ -65,3 +65,39 @@ fn collision_is_an_error_naming_the_cilia() {
         other => panic!("expected a solver error, got {other:?}"),
     }
 }
+
+/// The row of 64 (conjugate gradients with the coarse far field): a state restores the
+/// outputs bit for bit, and the outputs do not depend on the number of threads (every sum of
+/// the iteration runs in a fixed order).
+#[test]
+fn the_iterative_packaging_restores_and_is_independent_of_the_threads() {
+    let outputs = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let (mut m, _) = model("row64");
+            // Every cilium sweeps along +y with its own speed.
+            for i in 1..=64 {
+                for j in 2..=21 {
+                    let speed = 1e-4 * (0.3 * i as f64).cos() * (j - 1) as f64 / 20.0;
+                    m.set_real(vr(i, 1, j, 2), speed).unwrap();
+                }
+            }
+            m.prepare_outputs().unwrap();
+            let read = |m: &StokesletFmu| -> Vec<u64> {
+                (0..vr(65, 0, 1, 1) + 2)
+                    .map(|v| m.get_real(v).to_bits())
+                    .collect()
+            };
+            let first = read(&m);
+            let bytes = postcard::to_allocvec(&m).unwrap();
+            let mut restored: StokesletFmu = postcard::from_bytes(&bytes).unwrap();
+            restored.prepare_outputs().unwrap();
+            assert_eq!(first, read(&restored), "outputs after restoring the state");
+            first
+        })
+    };
+    assert_eq!(outputs(1), outputs(2), "1 thread against 2");
+}
