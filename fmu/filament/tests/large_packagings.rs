@@ -1,4 +1,4 @@
-//! The large packagings (rows of 64 and 256 along z, the 16 x 16 array) have no checked-in
+//! The large packagings (rows of 64 and 256 along z, the 16 x 16 and 8 x 8 arrays) have no checked-in
 //! model description (`large` in Cargo.toml: 7 to 27 MB). Their generated descriptions are
 //! compared, line by line, with the one predicted from the checked-in row of 8 (reviewed and
 //! blessed) and the lattice of their `[row]` keys written out here: the bases
@@ -13,10 +13,11 @@ const PHASE_LAG_ROW8: f64 = std::f64::consts::FRAC_PI_4;
 
 /// `(count, columns, spacing, column_spacing)` of each large packaging, from its config's
 /// comments (not read from the file under test).
-const LARGE: [(&str, &str, usize, usize, f64, f64); 3] = [
+const LARGE: [(&str, &str, usize, usize, f64, f64); 4] = [
     ("row64", "FilamentRow64", 64, 64, 2.0e-6, 2.0e-6),
     ("row256", "FilamentRow256", 256, 256, 2.0e-6, 2.0e-6),
     ("array16x16", "FilamentArray16x16", 256, 16, 10.0e-6, 2.0e-6),
+    ("array8x8", "FilamentArray8x8", 64, 8, 10.0e-6, 2.0e-6),
 ];
 
 fn root() -> &'static Path {
