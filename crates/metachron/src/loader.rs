@@ -1206,6 +1206,10 @@ fn describe(model: &md::ModelDescription) -> SlaveDescription {
         .filter(|(_, v)| v.causality == Causality::Input)
         .map(|(i, _)| i)
         .collect();
+    let is_input: Vec<bool> = variables
+        .iter()
+        .map(|v| v.causality == Causality::Input)
+        .collect();
     // ModelStructure/Outputs: 1-based indices; a missing `dependencies` attribute means
     // "depends on all knowns" (FMI 2.0, section 2.2.8), i.e. on every input.
     let feedthrough = model
@@ -1218,7 +1222,7 @@ fn describe(model: &md::ModelDescription) -> SlaveDescription {
                 Some(deps) => deps
                     .iter()
                     .filter_map(|d| (*d as usize).checked_sub(1))
-                    .filter(|d| inputs.contains(d))
+                    .filter(|&d| is_input.get(d).copied().unwrap_or(false))
                     .collect(),
             };
             Some((output, depends))

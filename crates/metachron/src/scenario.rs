@@ -6,7 +6,7 @@
 //! [`Scenario::resolve`] checks names against the FMUs' variable tables and produces a
 //! [`SystemPlan`]. Errors name the file, the key, the variable and what was expected.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -704,6 +704,23 @@ impl Scenario {
     /// recorded variables.
     pub fn resolve(&self, descriptions: &[&SlaveDescription]) -> Result<SystemPlan, ScenarioError> {
         let file = &self.file;
+        // Names to variables, once per instance: a scenario may name thousands of variables
+        // of an FMU with 10^5 of them (`[output] variables` of a large array).
+        let by_name: Vec<HashMap<&str, usize>> = descriptions
+            .iter()
+            .map(|d| {
+                let mut m = HashMap::with_capacity(d.variables.len());
+                for (j, v) in d.variables.iter().enumerate() {
+                    m.entry(v.name.as_str()).or_insert(j);
+                }
+                m
+            })
+            .collect();
+        let variable = |instance: usize, name: &str| {
+            by_name[instance]
+                .get(name)
+                .map(|&j| (j, &descriptions[instance].variables[j]))
+        };
         let unknown = |key: String,
                        instance: usize,
                        variable: &str,
@@ -738,8 +755,7 @@ impl Scenario {
                     Causality::Output => ("output", "outputs"),
                     _ => ("input", "inputs"),
                 };
-                let d = descriptions[q.instance];
-                match d.variable(&q.variable) {
+                match variable(q.instance, &q.variable) {
                     Some((index, v)) if v.causality == causality => {
                         if v.variable_type == VariableType::String {
                             return Err(value_error(
@@ -806,6 +822,8 @@ impl Scenario {
             });
         }
         if self.auto_connect {
+            // the inputs the explicit connections feed (the automatic ones feed each input once)
+            let explicit: HashSet<VarRef> = connections.iter().map(|c| c.to).collect();
             let mut outputs: HashMap<&str, Vec<VarRef>> = HashMap::new();
             for (i, d) in descriptions.iter().enumerate() {
                 for (j, v) in d.variables.iter().enumerate() {
@@ -825,7 +843,7 @@ impl Scenario {
                     };
                     if v.causality != Causality::Input
                         || v.variable_type == VariableType::String
-                        || connections.iter().any(|c| c.to == to)
+                        || explicit.contains(&to)
                     {
                         continue;
                     }
@@ -876,9 +894,8 @@ impl Scenario {
             for (name, value) in &fmu.parameters {
                 let key = format!("fmu[{i}].parameters.{name}");
                 let settable = [Causality::Parameter, Causality::Input];
-                let Some((index, v)) = d
-                    .variable(name)
-                    .filter(|(_, v)| settable.contains(&v.causality))
+                let Some((index, v)) =
+                    variable(i, name).filter(|(_, v)| settable.contains(&v.causality))
                 else {
                     return Err(unknown(
                         key,
@@ -979,8 +996,7 @@ impl Scenario {
                 let mut recorded = Vec::with_capacity(list.len());
                 for (k, q) in list.iter().enumerate() {
                     let key = format!("output.variables[{k}]");
-                    let d = descriptions[q.instance];
-                    let Some((index, v)) = d.variable(&q.variable) else {
+                    let Some((index, v)) = variable(q.instance, &q.variable) else {
                         let all = [
                             Causality::Output,
                             Causality::Input,

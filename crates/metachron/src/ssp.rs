@@ -102,12 +102,12 @@ fn system_structure(
             escape(&sources[i])
         );
         let _ = writeln!(x, "        <ssd:Connectors>");
+        let mut connected = vec![false; d.variables.len()];
+        for c in plan.connections.iter().filter(|c| c.to.instance == i) {
+            connected[c.to.variable] = true;
+        }
         for (j, v) in d.variables.iter().enumerate() {
-            let connected_input = v.causality == Causality::Input
-                && plan
-                    .connections
-                    .iter()
-                    .any(|c| c.to.instance == i && c.to.variable == j);
+            let connected_input = v.causality == Causality::Input && connected[j];
             let output = v.causality == Causality::Output;
             // SSP 1.0 connectors may omit their type (then the component's applies): so do
             // Enumerations, whose type element would need a declared ssc:Enumeration.

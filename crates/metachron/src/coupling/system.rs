@@ -313,12 +313,27 @@ impl CoupledSystem {
         };
 
         // Feedthrough graph between instances: i -> k when an output of i feeds an input of k
-        // on which some output of k depends directly.
+        // on which some output of k depends directly. Which inputs those are is gathered once
+        // per instance, so that the graph costs one pass over the dependencies and one over
+        // the connections (not their product: 10^5 of each for 256 cilia).
+        let fed_through: Vec<Vec<bool>> = slaves
+            .iter()
+            .map(|s| {
+                let d = s.description();
+                let mut fed = vec![false; d.variables.len()];
+                for &input in d.feedthrough.iter().flat_map(|(_, inputs)| inputs) {
+                    if let Some(f) = fed.get_mut(input) {
+                        *f = true;
+                    }
+                }
+                fed
+            })
+            .collect();
         let feeds = |c: &crate::scenario::Connection| {
-            let d = slaves[c.to.instance].description();
-            d.feedthrough
-                .iter()
-                .any(|(_, inputs)| inputs.contains(&c.to.variable))
+            fed_through[c.to.instance]
+                .get(c.to.variable)
+                .copied()
+                .unwrap_or(false)
         };
         let mut warnings = Vec::new();
         let exchange_order = topological_order(n, plan, &feeds, &mut warnings);
@@ -957,6 +972,8 @@ fn topological_order(
         .iter()
         .filter(|c| c.from.instance != c.to.instance && feeds(c))
         .map(|c| (c.from.instance, c.to.instance))
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
         .collect();
     let mut placed = vec![false; n];
     let mut order = Vec::with_capacity(n);
