@@ -26,7 +26,9 @@ fi
 export METACHRON_PYTHON="$PWD/.venv/bin/python"
 
 step "fmpy: validate, simulate alone, state round trip of every FMU"
-for fmu in target/fmu/*.fmu; do .venv/bin/fmpy validate "$fmu"; done
+# check_fmus.py validates each FMU as `fmpy validate` does (fmpy.validation.validate_fmu), but
+# for the large packagings (more than 8 cilia) parses the names' grammar on a sample: fmpy
+# parses a name in about 4 ms, and 64 cilia have 25,000 names, 256 have 10^5.
 .venv/bin/python tests/fmpy/check_fmus.py target/fmu
 
 step "pythonfmu: package and validate the Python RFT fluid (the swap test of tests/cilia)"
