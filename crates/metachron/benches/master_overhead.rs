@@ -7,6 +7,12 @@
 //! Damper FMUs from `target/fmu` (skipped with a note when they are not built): the time per
 //! step including the FMU calls, with the master's share from the run's own accounting.
 //!
+//! `cilia_setup`: resolving a scenario (auto_connect) and building the exchange plan for a
+//! structure and a fluid with the variables of the cilia interface (`docs/interface.md`: 21
+//! nodes, each fluid output depending on its node's `r` and `v`) for 8, 64 and 256 cilia, and
+//! one Gauss-Seidel step of the master on them: both must grow linearly with the cilia (10^5
+//! variables a side and 97,000 connections at 256).
+//!
 //! `cargo bench -p metachron --bench master_overhead`
 
 use std::hint::black_box;
@@ -167,5 +173,123 @@ fn bench_fmu(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, bench_mock, bench_fmu);
+/// The structure and the fluid of `n` cilia of 21 nodes on the cilia interface, by name.
+fn cilia_slaves(n: usize) -> (Trivial, Trivial) {
+    use Causality::{Input, Output};
+    let nodes = 21;
+    let node_fields = |i: usize, fields: &[(&str, usize, Causality)]| {
+        let mut v = Vec::new();
+        for &(field, size, causality) in fields {
+            for j in 1..=nodes {
+                for a in 1..=size {
+                    let index = if size == 9 {
+                        format!("{j},{},{}", (a - 1) / 3 + 1, (a - 1) % 3 + 1)
+                    } else {
+                        format!("{j},{a}")
+                    };
+                    v.push((format!("cilium[{i}].{field}[{index}]"), causality));
+                }
+            }
+        }
+        v
+    };
+    let mut structure = Vec::new();
+    let mut fluid = Vec::new();
+    for i in 1..=n {
+        structure.extend(node_fields(
+            i,
+            &[
+                ("r", 3, Output),
+                ("v", 3, Output),
+                ("Frest", 3, Input),
+                ("R", 9, Input),
+            ],
+        ));
+        fluid.extend(node_fields(
+            i,
+            &[
+                ("r", 3, Input),
+                ("v", 3, Input),
+                ("Frest", 3, Output),
+                ("R", 9, Output),
+                ("F", 3, Output),
+            ],
+        ));
+    }
+    fn table(vars: &[(String, Causality)]) -> Vec<(&str, Causality)> {
+        vars.iter().map(|(n, c)| (n.as_str(), *c)).collect()
+    }
+    let structure_outputs = (0..structure.len())
+        .filter(|&k| structure[k].1 == Output)
+        .map(|k| (k, vec![]))
+        .collect();
+    // each fluid output of a node depends on that node's r and v: the cilium block is
+    // r (63), v (63), Frest (63), R (189), F (63); node j's r and v are 3 each
+    let block = 21 * 21;
+    let fluid_outputs = (0..fluid.len())
+        .filter(|&k| fluid[k].1 == Output)
+        .map(|k| {
+            let (cilium, within) = (k / block, k % block);
+            let node = match within - 126 {
+                w if w < 63 => w / 3,
+                w if w < 252 => (w - 63) / 9,
+                w => (w - 252) / 3,
+            };
+            let base = cilium * block;
+            let deps = (0..3)
+                .map(|a| base + 3 * node + a)
+                .chain((0..3).map(|a| base + 63 + 3 * node + a))
+                .collect();
+            (k, deps)
+        })
+        .collect();
+    (
+        Trivial::new(&table(&structure), structure_outputs),
+        Trivial::new(&table(&fluid), fluid_outputs),
+    )
+}
+
+fn bench_cilia_setup(c: &mut Criterion) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // resolve reads no FMU: any existing file stands for the archives
+    let text = "stop_time = 1.0\nstep = 1e-3\n[coupling]\nalgorithm = \"gauss-seidel\"\n\
+                order = [\"cilia\", \"fluid\"]\n[[fmu]]\nname = \"cilia\"\npath = \"Cargo.toml\"\n\
+                [[fmu]]\nname = \"fluid\"\npath = \"Cargo.toml\"\n";
+    let scenario = Scenario::from_toml(text, Path::new("bench.toml"), root).expect("scenario");
+    let mut group = c.benchmark_group("cilia_setup");
+    group.sample_size(10);
+    for n in [8, 64, 256] {
+        let (s, f) = cilia_slaves(n);
+        let descriptions = [&s.d, &f.d];
+        let plan = scenario.resolve(&descriptions).expect("resolves");
+        assert_eq!(
+            plan.connections.len(),
+            n * 21 * 18,
+            "every interface input connected"
+        );
+        group.bench_function(format!("resolve/{n}"), |b| {
+            b.iter(|| black_box(scenario.resolve(&descriptions).expect("resolves")))
+        });
+        group.bench_function(format!("exchange_plan/{n}"), |b| {
+            b.iter(|| {
+                let (s, f) = cilia_slaves(n);
+                black_box(CoupledSystem::new(vec![Box::new(s), Box::new(f)], &plan))
+            })
+        });
+        let mut sys = CoupledSystem::new(vec![Box::new(s), Box::new(f)], &plan);
+        sys.initialize(0.0, 1e9, &plan).expect("initialize");
+        let mut alg = GaussSeidel::new(vec![0, 1]);
+        let (h, mut t) = (1e-3, 0.0);
+        group.bench_function(format!("step/{n}"), |b| {
+            b.iter(|| {
+                sys.advance_interval(&mut alg, t, t + h, None)
+                    .expect("step");
+                t += h;
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench_mock, bench_fmu, bench_cilia_setup);
 criterion_main!(benches);
