@@ -118,10 +118,10 @@ fn analyze(out: &std::path::Path) -> Result<(), metachron_analysis::AnalysisErro
     Ok(())
 }
 
-/// Whether a results file holds the centrelines of several cilia.
+/// Whether a results file holds the centrelines of several cilia (from its header alone).
 fn several_cilia(results: &std::path::Path) -> bool {
-    metachron_plot::read_results(results)
-        .map(|(header, _)| metachron_plot::cilia_in(&header).len() > 1)
+    metachron::output::read_header(results)
+        .map(|header| metachron_plot::cilia_in(&header).len() > 1)
         .unwrap_or(false)
 }
 

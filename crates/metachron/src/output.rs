@@ -145,6 +145,39 @@ fn quote(field: &str) -> String {
     }
 }
 
+/// The column names of a `results.csv` that [`CsvRecorder`] wrote, read from its header
+/// alone (the rows of a large array run to 10^8 bytes).
+pub fn read_header(path: &Path) -> io::Result<Vec<String>> {
+    let mut reader = io::BufReader::new(File::open(path)?);
+    let (mut names, mut field) = (Vec::new(), String::new());
+    let (mut quoted, mut line) = (false, String::new());
+    loop {
+        line.clear();
+        if reader.read_line(&mut line)? == 0 {
+            return Err(io::Error::new(
+                io::ErrorKind::UnexpectedEof,
+                "the header ends inside a quoted name",
+            ));
+        }
+        let mut chars = line.chars().peekable();
+        while let Some(c) = chars.next() {
+            match (c, quoted) {
+                ('"', true) if chars.peek() == Some(&'"') => {
+                    chars.next();
+                    field.push('"');
+                }
+                ('"', _) => quoted = !quoted,
+                (',', false) => names.push(std::mem::take(&mut field)),
+                ('\n', false) => {
+                    names.push(field);
+                    return Ok(names);
+                }
+                (c, _) => field.push(c),
+            }
+        }
+    }
+}
+
 /// Wall time of one instance.
 #[derive(Debug, Clone, Serialize)]
 pub struct InstanceTime {
@@ -221,4 +254,29 @@ impl Summary {
 /// Seconds of a duration, as `f64`.
 pub fn seconds(d: Duration) -> f64 {
     d.as_secs_f64()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_header_reads_back_as_written() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("results.csv");
+        let columns: Vec<String> = [
+            "a.x",
+            "cilia.cilium[1].r[1,1]",
+            "odd \"name\", with\nnewline",
+            "",
+        ]
+        .map(str::to_owned)
+        .to_vec();
+        let mut recorder = CsvRecorder::create(&path, &columns).unwrap();
+        recorder.row(0.0, &[1.0, 2.0, 3.0, 4.0]).unwrap();
+        recorder.flush().unwrap();
+        let mut expected = vec!["time".to_owned()];
+        expected.extend(columns);
+        assert_eq!(read_header(&path).unwrap(), expected);
+    }
 }
