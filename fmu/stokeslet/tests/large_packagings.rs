@@ -14,7 +14,14 @@ use std::path::Path;
 const LARGE: [(&str, &str, usize, usize, f64, f64); 4] = [
     ("row64", "StokesletRow64", 64, 64, 2.0e-6, 2.0e-6),
     ("row256", "StokesletRow256", 256, 256, 2.0e-6, 2.0e-6),
-    ("array16x16", "StokesletArray16x16", 256, 16, 10.0e-6, 2.0e-6),
+    (
+        "array16x16",
+        "StokesletArray16x16",
+        256,
+        16,
+        10.0e-6,
+        2.0e-6,
+    ),
     ("array8x8", "StokesletArray8x8", 64, 8, 10.0e-6, 2.0e-6),
 ];
 
