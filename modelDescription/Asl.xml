@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Asl" guid="{39a78501-a6df-5f54-95ca-4710d5e1094e}" description="Periciliary liquid (14 um deep, 8 x 8 um periodic patch, background 56 x 32 x 32) resolved around 1 cilia (21 nodes each) on body-fitted grids of 8 x 12 x 56 cells by the overset method, quasi-steady; fluid side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Asl" guid="{01ad4f3c-b993-5bc1-a75b-f755a558d999}" description="Periciliary liquid (14 um deep, 8 x 8 um periodic patch, background 56 x 32 x 32) resolved around 1 cilia (21 nodes each) on body-fitted grids of 8 x 12 x 56 cells by the overset method, quasi-steady; fluid side of the metachron cilia interface" version="0.1.0" generationTool="metachron-fmi 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Asl" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
@@ -914,7 +914,7 @@
     <!-- index 447 -->
     <ScalarVariable name="snapshot_folder" valueReference="446" description="Folder for ParaView snapshots of the background and cilium-grid flow (legacy VTK), made if missing; empty: no snapshots" causality="parameter" variability="fixed" initial="exact"><String start=""/></ScalarVariable>
     <!-- index 448 -->
-    <ScalarVariable name="snapshot_every" valueReference="447" description="Write a snapshot every this many communication steps (at least 1), from step 0" causality="parameter" variability="fixed" initial="exact"><Integer start="10"/></ScalarVariable>
+    <ScalarVariable name="snapshot_every" valueReference="447" description="Write a snapshot every this many communication steps (at least 1), from step 0" causality="parameter" variability="fixed" initial="exact"><Integer min="1" start="10"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

@@ -562,11 +562,14 @@ impl FmuModel for AslFmu {
              made if missing; empty: no snapshots",
             defaults.folder,
         ));
-        variables.push(Variable::integer_parameter(
-            "snapshot_every",
-            "Write a snapshot every this many communication steps (at least 1), from step 0",
-            defaults.every,
-        ));
+        variables.push(
+            Variable::integer_parameter(
+                "snapshot_every",
+                "Write a snapshot every this many communication steps (at least 1), from step 0",
+                defaults.every,
+            )
+            .min(1.0),
+        );
         variables
     }
 

@@ -25,8 +25,8 @@
 use std::collections::VecDeque;
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
 use metachron_fmi::types::{fmi2Component, fmi2FMUstate, fmi2String};
@@ -54,18 +54,27 @@ pub struct Target {
     /// the recovery from the error state by a saved state: 1 where copying the model is
     /// cheap, smaller where it copies megabytes.
     pub states: f64,
-    /// Where an end of initialization (or a get of outputs that must be recomputed) costs
-    /// seconds: at most this many legal steps per run (`METACHRON_FMI_FUZZ_STEPS` overrides
-    /// it) and one end of initialization, no
-    /// gets of stale outputs; after each, the state is saved, so that the fuzzing goes on
-    /// from it.
+    /// Where an end of initialization, a step or a get of outputs that must be recomputed
+    /// costs seconds: one end of initialization, at most this many legal steps per run
+    /// (`METACHRON_FMI_FUZZ_STEPS` overrides it), none after a set call at the
+    /// communication point, and no gets of stale outputs; after each heavy call the state is
+    /// kept, so that the fuzzing goes on from it, and the calls at a communication point
+    /// mostly draw valid arguments.
     pub heavy_budget: Option<u64>,
     /// Range of the step sizes of legal steps \[s\] (log-uniform).
     pub steps: (f64, f64),
+    /// The outputs follow the inputs at once (direct feedthrough) and cost a solve: after a
+    /// set of inputs at a communication point, or a model error, the next get or step
+    /// recomputes them (a budgeted FMU then makes no get and no legal step).
+    pub feedthrough: bool,
+    /// A String parameter naming a folder that the FMU creates and writes into (the Asl's
+    /// `snapshot_folder`): the run is sandboxed in a fresh temporary directory, and that
+    /// parameter takes only paths inside it (`docs/fmus.md`, "The call fuzzer").
+    pub folder: Option<&'static str>,
 }
 
 /// Every exported FMU (one packaging each; the other packaging supplies foreign states).
-pub const TARGETS: [Target; 7] = [
+pub const TARGETS: [Target; 8] = [
     Target {
         name: "Oscillator",
         crate_name: "oscillator-fmu",
@@ -75,6 +84,8 @@ pub const TARGETS: [Target; 7] = [
         states: 1.0,
         heavy_budget: None,
         steps: (1e-6, 1.0),
+        feedthrough: false,
+        folder: None,
     },
     Target {
         name: "Damper",
@@ -85,6 +96,8 @@ pub const TARGETS: [Target; 7] = [
         states: 1.0,
         heavy_budget: None,
         steps: (1e-6, 1.0),
+        feedthrough: false,
+        folder: None,
     },
     Target {
         name: "Counter",
@@ -95,6 +108,8 @@ pub const TARGETS: [Target; 7] = [
         states: 1.0,
         heavy_budget: None,
         steps: (1e-6, 1.0),
+        feedthrough: false,
+        folder: None,
     },
     Target {
         name: "Rft",
@@ -105,6 +120,8 @@ pub const TARGETS: [Target; 7] = [
         states: 1.0,
         heavy_budget: None,
         steps: (1e-7, 1e-3),
+        feedthrough: false,
+        folder: None,
     },
     Target {
         name: "Stokeslet",
@@ -115,16 +132,20 @@ pub const TARGETS: [Target; 7] = [
         states: 1.0,
         heavy_budget: None,
         steps: (1e-7, 1e-3),
+        feedthrough: false,
+        folder: None,
     },
     Target {
         name: "Filament",
         crate_name: "filament-fmu",
         resources: "fmu/filament/resources/single",
         other: Some(("fmu/filament/resources/passive", "FilamentPassive")),
-        heavy: 0.3,
-        states: 0.3,
+        heavy: 1.0,
+        states: 1.0,
         heavy_budget: None,
         steps: (1e-8, 1e-5),
+        feedthrough: false,
+        folder: None,
     },
     Target {
         name: "Axoneme",
@@ -135,6 +156,20 @@ pub const TARGETS: [Target; 7] = [
         states: 0.005,
         heavy_budget: Some(20),
         steps: (1e-8, 1e-6),
+        feedthrough: false,
+        folder: None,
+    },
+    Target {
+        name: "Asl",
+        crate_name: "asl-fmu",
+        resources: "fmu/asl/resources/single",
+        other: None,
+        heavy: 1.0,
+        states: 1.0,
+        heavy_budget: Some(3),
+        steps: (1e-6, 1e-3),
+        feedthrough: true,
+        folder: Some("snapshot_folder"),
     },
 ];
 
@@ -174,6 +209,8 @@ pub struct Report {
     pub by_state: [u64; 6],
     /// Per action of the fuzzer: name, times chosen, seconds spent.
     pub profile: Vec<(&'static str, u64, f64)>,
+    /// Files the FMU wrote in the sandbox (see [`Target::folder`]).
+    pub written: u64,
 }
 
 /// The fuzzer's actions (one or two FMI calls each), in the order of `Report::profile`.
@@ -309,6 +346,10 @@ struct Ref {
     /// Whether the model may recompute its outputs at the next get (heavy for the
     /// structural FMUs, which rebuild their equilibrium).
     stale: bool,
+    /// A set call at this communication point (since the last step or restored state):
+    /// a budgeted FMU takes no legal step then (with new inputs or tunable parameters one
+    /// may take seconds to minutes).
+    touched: bool,
 }
 
 impl Ref {
@@ -319,6 +360,7 @@ impl Ref {
             stop: None,
             terminated: Some(false),
             stale: true,
+            touched: false,
         }
     }
 }
@@ -351,6 +393,9 @@ struct Inst {
 struct Handle {
     ptr: fmi2FMUstate,
     snap: Ref,
+    /// Never freed or overwritten: a state of a budgeted FMU after a heavy call (the first
+    /// communication point, each legal step), which the fuzzing returns to.
+    kept: bool,
 }
 
 struct Bytes {
@@ -485,6 +530,139 @@ impl Drop for Watchdog {
     }
 }
 
+/// What a step with a value of the folder parameter does.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum FolderOutcome {
+    /// Nothing to write (the empty string: no snapshots).
+    Off,
+    /// Creates the folder and writes into it.
+    Writes,
+    /// Cannot create the folder: the step must fail with a logged error, writing nothing.
+    Fails,
+}
+
+/// The values of a folder parameter and what a first step with each does.
+type FolderValues = Vec<(Vec<u8>, FolderOutcome)>;
+
+/// The working directory is the process's: one sandboxed run at a time.
+static WORKING_DIRECTORY: Mutex<()> = Mutex::new(());
+
+/// The sandbox of an FMU that writes files ([`Target::folder`]): a fresh temporary
+/// directory that is the process's working directory while the FMU is fuzzed (relative
+/// folders land in it; the other FMUs, fuzzed beside it in the test, use absolute paths
+/// only), with a regular file `file` in it. The folder parameter takes only values inside
+/// it ([`Sandbox::values`]), so that nothing is written outside; after the run the listing
+/// of the directory the run started in must be unchanged.
+struct Sandbox {
+    dir: PathBuf,
+    cwd: PathBuf,
+    before: Vec<(std::ffi::OsString, bool, u64)>,
+    _lock: MutexGuard<'static, ()>,
+}
+
+/// Name, folder or not, and size of each entry of a directory, sorted.
+fn listing(dir: &Path) -> Result<Vec<(std::ffi::OsString, bool, u64)>, String> {
+    let error = |e: std::io::Error| format!("{}: {e}", dir.display());
+    let mut entries = Vec::new();
+    for entry in std::fs::read_dir(dir).map_err(error)? {
+        let entry = entry.map_err(error)?;
+        let meta = std::fs::symlink_metadata(entry.path()).map_err(error)?;
+        let size = if meta.is_dir() { 0 } else { meta.len() };
+        entries.push((entry.file_name(), meta.is_dir(), size));
+    }
+    entries.sort();
+    Ok(entries)
+}
+
+/// Regular files under a directory, recursively.
+fn files_under(dir: &Path) -> u64 {
+    std::fs::read_dir(dir).map_or(0, |entries| {
+        entries
+            .flatten()
+            .map(|e| match std::fs::symlink_metadata(e.path()) {
+                Ok(m) if m.is_dir() => files_under(&e.path()),
+                Ok(m) if m.is_file() => 1,
+                _ => 0,
+            })
+            .sum()
+    })
+}
+
+impl Sandbox {
+    fn enter(name: &str) -> Result<Self, String> {
+        let lock = WORKING_DIRECTORY
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let cwd = std::env::current_dir().map_err(|e| format!("working directory: {e}"))?;
+        let before = listing(&cwd)?;
+        let nanos = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos());
+        let dir = std::env::temp_dir().join(format!(
+            "metachron-fmi-fuzz-{name}-{}-{nanos}",
+            std::process::id()
+        ));
+        let error = |e: std::io::Error| format!("sandbox {}: {e}", dir.display());
+        std::fs::create_dir(&dir).map_err(error)?;
+        let dir = dir.canonicalize().map_err(error)?;
+        std::fs::write(dir.join("file"), b"a file, not a folder\n").map_err(error)?;
+        std::env::set_current_dir(&dir).map_err(error)?;
+        Ok(Self {
+            dir,
+            cwd,
+            before,
+            _lock: lock,
+        })
+    }
+
+    /// The values of the folder parameter: inside the sandbox, relative and absolute, with
+    /// bytes that are not UTF-8, and hostile ones that cannot be made (the folder or its
+    /// parent a file, a name of 10,000 bytes, printf conversions in the message). Not
+    /// among them: absolute paths outside the sandbox and `..` that leaves it (the FMU
+    /// would rightly write there).
+    fn values(&self) -> Result<FolderValues, String> {
+        use FolderOutcome::*;
+        let dir = self
+            .dir
+            .to_str()
+            .ok_or_else(|| format!("sandbox {} is not UTF-8", self.dir.display()))?;
+        Ok(vec![
+            (Vec::new(), Off),
+            (b"snapshots".to_vec(), Writes),
+            (format!("{dir}/absolute/snapshots").into_bytes(), Writes),
+            (b"snap\xff\xfe\x80".to_vec(), Writes),
+            (b"file".to_vec(), Fails),
+            (format!("{dir}/file/snapshots").into_bytes(), Fails),
+            (format!("{dir}/file/100% %s %n").into_bytes(), Fails),
+            (vec![b'x'; 10_000], Fails),
+        ])
+    }
+
+    /// Back to the working directory the run started in; the files written in the sandbox,
+    /// or what changed outside it.
+    fn leave(self) -> Result<u64, String> {
+        std::env::set_current_dir(&self.cwd)
+            .map_err(|e| format!("back to {}: {e}", self.cwd.display()))?;
+        let after = listing(&self.cwd)?;
+        if after != self.before {
+            let added: Vec<_> = after.iter().filter(|e| !self.before.contains(e)).collect();
+            let removed: Vec<_> = self.before.iter().filter(|e| !after.contains(e)).collect();
+            return Err(format!(
+                "the working directory {} changed during the sandboxed run: new or changed \
+                 {added:?}, gone {removed:?}",
+                self.cwd.display()
+            ));
+        }
+        let file = std::fs::read(self.dir.join("file")).unwrap_or_default();
+        if file != b"a file, not a folder\n" {
+            return Err(format!("{}/file was changed", self.dir.display()));
+        }
+        let written = files_under(&self.dir) - 1;
+        let _ = std::fs::remove_dir_all(&self.dir);
+        Ok(written)
+    }
+}
+
 /// The fuzzer of one FMU.
 struct Fuzzer {
     target: &'static Target,
@@ -513,6 +691,11 @@ struct Fuzzer {
     init_left: u64,
     /// Save the state at the next iteration (after a heavy call).
     capture: bool,
+    /// The value reference of [`Target::folder`] and the values it takes.
+    folder: Option<(u32, FolderValues)>,
+    /// This call draws valid arguments (at a communication point of a budgeted FMU, where
+    /// every way back costs a restored state: see `fuzz`).
+    careful: bool,
 }
 
 /// Fuzzes `target` with `calls` calls from `seed`; an error describes the first failure.
@@ -550,6 +733,22 @@ pub fn run(target: &'static Target, calls: u64, seed: u64) -> Result<Report, Str
         .and_then(|s| s.parse().ok())
         .unwrap_or(120);
     let _watchdog = Watchdog::start(target.name, progress.clone(), Duration::from_secs(hang));
+    let sandbox = match target.folder {
+        Some(_) => Some(Sandbox::enter(target.name)?),
+        None => None,
+    };
+    let folder = match (target.folder, &sandbox) {
+        (Some(name), Some(sandbox)) => {
+            let vr = d
+                .vars
+                .iter()
+                .find(|v| v.name == name && v.kind == Kind::String)
+                .ok_or_else(|| format!("{}: no String variable {name}", target.name))?
+                .vr;
+            Some((vr, sandbox.values()?))
+        }
+        _ => None,
+    };
     let mut seed_mix = Rng(seed);
     for b in target.name.bytes() {
         seed_mix.0 ^= u64::from(b);
@@ -585,6 +784,8 @@ pub fn run(target: &'static Target, calls: u64, seed: u64) -> Result<Report, Str
             .unwrap_or(u64::MAX),
         capture: false,
         init_left: u64::MAX,
+        folder,
+        careful: false,
     };
     // SAFETY: the fuzzer passes only honest buffers and live (or NULL) pointers.
     let start = Instant::now();
@@ -592,6 +793,14 @@ pub fn run(target: &'static Target, calls: u64, seed: u64) -> Result<Report, Str
     f.report.seconds = start.elapsed().as_secs_f64();
     // SAFETY: as above.
     unsafe { f.cleanup() };
+    let result = match sandbox.map(Sandbox::leave) {
+        Some(Ok(written)) => {
+            f.report.written = written;
+            result
+        }
+        Some(Err(e)) => result.and(Err(e)),
+        None => result,
+    };
     result.map_err(|e| {
         let recent: Vec<&String> = f.recent.iter().collect();
         format!(
@@ -694,6 +903,7 @@ impl Fuzzer {
                 }
                 self.report.model_errors += 1;
                 inst.r.st = St::E;
+                inst.r.stale |= self.target.feedthrough;
             }
         }
         Ok(answer)
@@ -717,16 +927,34 @@ impl Fuzzer {
     unsafe fn fuzz(&mut self, calls: u64) -> Result<(), String> {
         // SAFETY: (for the whole function) see `run`.
         unsafe {
-            if self.target.heavy_budget.is_some() {
+            let folders = self.folder.as_ref().map_or(0, |f| f.1.len());
+            let budgeted = self.target.heavy_budget.is_some();
+            for k in (0..folders).filter(|&k| !(budgeted && k == 1)) {
+                // a step with each value of the folder parameter, from the start values
+                // (the second, below, for a budgeted FMU)
+                self.folder_init(1, k)?;
+                self.folder_step(1, k)?;
+            }
+            self.free_instance(1);
+            if budgeted {
                 // the one end of initialization of a budgeted FMU, from its start values,
                 // and the state at the first communication point that the fuzzing returns to
-                self.instantiate(0, true)?;
-                self.simple(0, "fmi2EnterInitializationMode")?;
-                self.simple(0, "fmi2ExitInitializationMode")?;
+                if folders > 1 {
+                    // with snapshots into the sandbox; then a step that writes them
+                    self.folder_init(0, 1)?;
+                    self.get_state(0, true)?;
+                    self.folder_step(0, 1)?;
+                    self.capture = true;
+                } else {
+                    self.instantiate(0, true)?;
+                    self.simple(0, "fmi2EnterInitializationMode")?;
+                    self.simple(0, "fmi2ExitInitializationMode")?;
+                    self.get_state(0, true)?;
+                }
                 self.init_left = 0;
-                self.get_state(0, true)?;
             }
             while self.report.calls < calls {
+                self.careful = false;
                 let Some(slot) = self.live_slot() else {
                     self.instantiate(0, true)?;
                     continue;
@@ -764,28 +992,53 @@ impl Fuzzer {
                 } else {
                     8.0
                 };
+                // At a communication point of a budgeted FMU, most calls draw valid
+                // arguments and the calls that are refused there are left out: the error
+                // state is left only by a restored state, so that each serves many calls.
+                self.careful = budgeted && r.st == St::Sc && self.rng.chance(0.8);
+                let refused_here = if self.careful { 0.0 } else { 1.0 };
                 let weights = [
                     (get_weight, 0),
                     (8.0, 1),
-                    (1.5, 2),
-                    (0.8 + if r.st == St::I { 2.0 } else { 0.0 }, 3),
-                    (0.8 + if r.st == St::I { 2.0 } else { 0.0 }, 4),
-                    (if r.st == St::Im { 3.0 * heavy } else { 0.8 }, 5),
-                    (0.6, 6),
+                    (1.5 * refused_here, 2),
+                    (
+                        (0.8 + if r.st == St::I { 2.0 } else { 0.0 }) * refused_here,
+                        3,
+                    ),
+                    (
+                        (0.8 + if r.st == St::I { 2.0 } else { 0.0 }) * refused_here,
+                        4,
+                    ),
+                    (
+                        if r.st == St::Im {
+                            3.0 * heavy
+                        } else {
+                            0.8 * refused_here
+                        },
+                        5,
+                    ),
+                    (if self.careful { 0.1 } else { 0.6 }, 6),
                     (0.3 * heavy * states, 7),
-                    (if r.st == St::Sc { 3.0 } else { 1.0 }, 8),
+                    (
+                        match r.st {
+                            St::Sc if self.careful && (!budget_left || r.touched) => 0.0,
+                            St::Sc => 3.0,
+                            _ => 1.0,
+                        },
+                        8,
+                    ),
                     (2.5 * states, 9),
                     (2.0 * states, 10),
                     (1.5, 11),
                     (1.0 * states, 12),
                     (1.0 * states, 13),
                     (1.5, 14),
-                    (1.0, 15),
+                    (1.0 * refused_here, 15),
                     (0.6, 16),
                     (0.8, 17),
                     (0.01 * states.sqrt(), 18),
                     (0.5, 19),
-                    (0.3, 20),
+                    (0.3 * refused_here, 20),
                     (0.005 * heavy.sqrt(), 21),
                 ];
                 let total: f64 = weights.iter().map(|w| w.0).sum();
@@ -851,6 +1104,69 @@ impl Fuzzer {
                 self.report.profile[action].2 += started.elapsed().as_secs_f64();
             }
             Ok(())
+        }
+    }
+
+    /// A new instance with the `k`-th value of the folder parameter, initialized from its
+    /// start values (cheap: the cilia rest).
+    unsafe fn folder_init(&mut self, slot: usize, k: usize) -> Result<(), String> {
+        let (vr, value) = match &self.folder {
+            Some((vr, values)) => (*vr, values[k].0.clone()),
+            None => return Err("no folder parameter".into()),
+        };
+        // SAFETY: (for the whole function) see `run`.
+        unsafe {
+            self.instantiate(slot, true)?;
+            let c = self.insts[slot].as_ref().ok_or("no instance")?.c;
+            let value = CString::new(value).map_err(|e| e.to_string())?;
+            let (vrs, values) = ([vr], [value.as_ptr()]);
+            let before = self.counts(slot);
+            self.note(|| format!("fmi2SetString({slot}, folder {k})"));
+            let status = (self.api.set_string)(c, vrs.as_ptr(), 1, values.as_ptr());
+            self.check(slot, "fmi2SetString", Expect::Ok, status, before)?;
+            self.simple(slot, "fmi2EnterInitializationMode")?;
+            self.simple(slot, "fmi2ExitInitializationMode")?;
+        }
+        match self.insts[slot].as_ref().map(|i| i.r.st) {
+            Some(St::Sc) => Ok(()),
+            st => Err(format!(
+                "folder {k}: the end of initialization from the start values failed ({st:?})"
+            )),
+        }
+    }
+
+    /// The first step with the `k`-th value of the folder parameter: it writes the
+    /// snapshot into the sandbox, or fails with a logged error.
+    unsafe fn folder_step(&mut self, slot: usize, k: usize) -> Result<(), String> {
+        let (value, outcome) = match &self.folder {
+            Some((_, values)) => values[k].clone(),
+            None => return Err("no folder parameter".into()),
+        };
+        let c = self.insts[slot].as_ref().ok_or("no instance")?.c;
+        let folder = PathBuf::from(String::from_utf8_lossy(&value).into_owned());
+        let files_before = files_under(&folder);
+        let expect = ok_if(outcome != FolderOutcome::Fails);
+        let before = self.counts(slot);
+        let (time, h) = (self.insts[slot].as_ref().and_then(|i| i.r.time), 1e-4);
+        self.note(|| format!("fmi2DoStep({slot}, folder {k}, {outcome:?})"));
+        // SAFETY: a live instance.
+        let status = unsafe { (self.api.do_step)(c, time.unwrap_or(0.0), h, 1) };
+        if self.check(slot, "fmi2DoStep", expect, status, before)? == Answer::Ok {
+            let inst = self.insts[slot].as_mut().ok_or("no instance")?;
+            inst.r.time = time.map(|t| t + h);
+            inst.r.stale = false;
+            self.report.steps += 1;
+        }
+        let written = files_under(&folder) - files_before.min(files_under(&folder));
+        match outcome {
+            FolderOutcome::Writes if written == 0 => Err(format!(
+                "folder {k}: a step with snapshots on wrote nothing into {}",
+                folder.display()
+            )),
+            FolderOutcome::Off | FolderOutcome::Fails if written > 0 => Err(format!(
+                "folder {k} ({outcome:?}): the step wrote {written} files"
+            )),
+            _ => Ok(()),
         }
     }
 
@@ -1084,6 +1400,20 @@ impl Fuzzer {
     /// (and, for a set, settable in `phase`).
     fn value_references(&mut self, kind: usize, phase: Option<Phase>) -> (Vec<u32>, bool) {
         let n_vars = self.d.vars.len() as u32;
+        if self.careful {
+            let own: Vec<u32> = self.by_kind[kind]
+                .iter()
+                .copied()
+                .filter(|&vr| phase.is_none_or(|p| self.d.vars[vr as usize].settable(p)))
+                .collect();
+            if !own.is_empty() {
+                let n = 1 + self.rng.below(8);
+                return (
+                    (0..n).map(|_| own[self.rng.below(own.len())]).collect(),
+                    true,
+                );
+            }
+        }
         let own = &self.by_kind[kind];
         let n = match self.rng.below(100) {
             0..=9 => 0,
@@ -1126,7 +1456,11 @@ impl Fuzzer {
         let (vrs, mut valid) = self.value_references(kind, None);
         let n = vrs.len();
         // NULL arrays of non-zero length; a NULL array of length usize::MAX must not be read
-        let nulls = if n > 0 { self.rng.below(60) } else { 9 };
+        let nulls = if n > 0 && !self.careful {
+            self.rng.below(60)
+        } else {
+            9
+        };
         let (vr_ptr, len) = match nulls {
             0 => (
                 std::ptr::null(),
@@ -1214,7 +1548,12 @@ impl Fuzzer {
             .as_deref()
             .and_then(|s| s.parse().ok())
             .unwrap_or(0.0);
-        let x = match self.rng.below(10) {
+        let roll = if self.careful {
+            3 + self.rng.below(7)
+        } else {
+            self.rng.below(10)
+        };
+        let x = match roll {
             0 => self.random_real(),
             1 => min.map_or(-1.0, |m| m - 1.0),
             2 => max.map_or(1e6, |m| m + 1.0),
@@ -1278,7 +1617,16 @@ impl Fuzzer {
             ),
             _ => Values::String(
                 vrs.iter()
-                    .map(|_| {
+                    .map(|&vr| {
+                        if let Some((folder, values)) = &self.folder
+                            && vr == *folder
+                        {
+                            // only inside the sandbox (see `Sandbox::values`)
+                            let k = self.rng.below(values.len() + 1);
+                            return values
+                                .get(k)
+                                .map(|v| CString::new(v.0.clone()).unwrap_or_default());
+                        }
                         let long = if vrs.len() > 64 { 0 } else { 10_000 };
                         let text: Vec<u8> = match self.rng.below(8) {
                             0 => return None,
@@ -1302,16 +1650,32 @@ impl Fuzzer {
     unsafe fn set(&mut self, slot: usize) -> Result<(), String> {
         let inst = self.insts[slot].as_ref().ok_or("no instance")?;
         let (c, r) = (inst.c, inst.r);
-        let kind = *self.rng.pick(&[0, 0, 0, 1, 2, 3]);
         let phase = match r.st {
             St::I => Phase::Instantiated,
             St::Im => Phase::Initialization,
             _ => Phase::Stepping,
         };
+        let mut kind = *self.rng.pick(&[0, 0, 0, 1, 2, 3]);
+        if self.careful {
+            let settable: Vec<usize> = (0..4)
+                .filter(|&k| {
+                    self.by_kind[k]
+                        .iter()
+                        .any(|&vr| self.d.vars[vr as usize].settable(phase))
+                })
+                .collect();
+            if !settable.is_empty() {
+                kind = settable[self.rng.below(settable.len())];
+            }
+        }
         let (vrs, vrs_valid) = self.value_references(kind, Some(phase));
         let (values, values_valid) = self.values(kind, &vrs);
         let n = vrs.len();
-        let nulls = if n > 0 { self.rng.below(60) } else { 9 };
+        let nulls = if n > 0 && !self.careful {
+            self.rng.below(60)
+        } else {
+            9
+        };
         let strings_null = matches!(&values, Values::String(s) if s.iter().any(Option::is_none));
         let valid = vrs_valid && values_valid && nulls > 1 && !strings_null;
         let expect = if !allowed(F::Set, r.st) || !valid {
@@ -1361,9 +1725,11 @@ impl Fuzzer {
         };
         self.check(slot, call, expect, status, before)?;
         // a refused batch may have set its first values: stale whatever the answer
-        if matches!(r.st, St::I | St::Im) {
-            self.insts[slot].as_mut().ok_or("no instance")?.r.stale = true;
+        let inst = self.insts[slot].as_mut().ok_or("no instance")?;
+        if matches!(r.st, St::I | St::Im) || (r.st == St::Sc && self.target.feedthrough) {
+            inst.r.stale = true;
         }
+        inst.r.touched |= r.st == St::Sc;
         Ok(())
     }
 
@@ -1375,16 +1741,12 @@ impl Fuzzer {
         let mut h = self.rng.log_uniform(lo, hi);
         let mut t = time;
         let mut valid = true;
-        // a legal step runs the model: scale its weight by the cost
-        let mut bad = r.st == St::Sc && !self.rng.chance(self.target.heavy.sqrt());
-        if r.st == St::Sc && !bad && self.target.heavy_budget.is_some() {
-            if self.heavy_left == 0 {
-                bad = true;
-            } else {
-                self.heavy_left -= 1;
-                self.capture = true;
-            }
-        }
+        // a legal step runs the model: scale its weight by the cost (and, with a budget,
+        // count it below)
+        let budgeted = self.target.heavy_budget.is_some();
+        let bad = r.st == St::Sc
+            && (!self.rng.chance(self.target.heavy.sqrt())
+                || (budgeted && (self.heavy_left == 0 || r.touched)));
         let case = if bad {
             *self.rng.pick(&[0, 1, 2, 3, 5, 6])
         } else {
@@ -1447,11 +1809,21 @@ impl Fuzzer {
             }
         }
         let legal = allowed(F::DoStep, r.st) && r.time.is_some() && (time + h).is_finite();
-        let expect = if legal && valid && h > 0.0 {
+        let mut expect = if legal && valid && h > 0.0 {
             Expect::Judged { discard: true }
         } else {
             Expect::Error
         };
+        if budgeted && expect != Expect::Error {
+            if self.heavy_left == 0 || r.touched {
+                // the budget is spent: the same step, backwards
+                h = -h;
+                expect = Expect::Error;
+            } else {
+                self.heavy_left -= 1;
+                self.capture = true;
+            }
+        }
         let before = self.counts(slot);
         self.note(|| {
             format!("fmi2DoStep({slot}, t = {t:e}, h = {h:e}) at {time:e}, case {case}, {r:?}")
@@ -1464,6 +1836,9 @@ impl Fuzzer {
         match (answer, expect) {
             (Answer::Ok, _) => {
                 inst.r.time = Some(t + h);
+                // the step's end checks the outputs: they are current
+                inst.r.stale = false;
+                inst.r.touched = false;
                 self.report.steps += 1;
             }
             (Answer::Discard, _) => inst.r.terminated = None,
@@ -1476,12 +1851,17 @@ impl Fuzzer {
     unsafe fn status(&mut self, slot: usize) -> Result<(), String> {
         let inst = self.insts[slot].as_ref().ok_or("no instance")?;
         let (c, r) = (inst.c, inst.r);
-        let kind: c_int = match self.rng.below(8) {
+        let mut kind: c_int = match self.rng.below(8) {
             0 => *self.rng.pick(&[-1, 4, 1000, c_int::MIN]),
             k => (k % 4) as c_int,
         };
-        let null = self.rng.chance(0.05);
-        let which = self.rng.below(5);
+        let null = !self.careful && self.rng.chance(0.05);
+        let which = if self.careful {
+            kind = 2 + self.rng.below(2) as c_int;
+            (kind - 2) as usize
+        } else {
+            self.rng.below(5)
+        };
         let (call, right_kind) = match which {
             0 => ("fmi2GetRealStatus", 2),
             1 => ("fmi2GetBooleanStatus", 3),
@@ -1684,9 +2064,20 @@ impl Fuzzer {
     fn some_state(&mut self, own: bool) -> (fmi2FMUstate, Option<usize>) {
         if own && self.recovering {
             self.recovering = false;
-            let good: Vec<usize> = (0..self.handles.len())
+            let mut good: Vec<usize> = (0..self.handles.len())
                 .filter(|&k| !matches!(self.handles[k].snap.st, St::E | St::T))
                 .collect();
+            // a budgeted FMU reaches a communication point only so: mostly back to one
+            if self.target.heavy_budget.is_some() && self.rng.chance(0.8) {
+                let at_point: Vec<usize> = good
+                    .iter()
+                    .copied()
+                    .filter(|&k| self.handles[k].snap.st == St::Sc)
+                    .collect();
+                if !at_point.is_empty() {
+                    good = at_point;
+                }
+            }
             if !good.is_empty() {
                 let k = good[self.rng.below(good.len())];
                 return (self.handles[k].ptr, Some(k));
@@ -1706,14 +2097,15 @@ impl Fuzzer {
         }
     }
 
-    /// An own handle that may be freed or overwritten: not the first state at a
-    /// communication point of a budgeted FMU (the one the fuzzing returns to).
+    /// An own handle that may be freed or overwritten: not a kept one ([`Handle::kept`]).
     fn replaceable_state(&mut self) -> (fmi2FMUstate, Option<usize>) {
-        let first = usize::from(self.target.heavy_budget.is_some());
-        if self.handles.len() <= first {
+        let free: Vec<usize> = (0..self.handles.len())
+            .filter(|&k| !self.handles[k].kept)
+            .collect();
+        if free.is_empty() {
             return (std::ptr::null_mut(), None);
         }
-        let k = first + self.rng.below(self.handles.len() - first);
+        let k = free[self.rng.below(free.len())];
         (self.handles[k].ptr, Some(k))
     }
 
@@ -1763,6 +2155,7 @@ impl Fuzzer {
                     self.handles.push(Handle {
                         ptr: target,
                         snap: r,
+                        kept: fresh && self.target.heavy_budget.is_some(),
                     });
                 }
             }
@@ -2008,7 +2401,11 @@ impl Fuzzer {
                         let status = unsafe { (self.api.free_fmu_state)(c, &mut state) };
                         self.check(slot, "fmi2FreeFMUstate", Expect::Ok, status, before)?;
                     } else {
-                        self.handles.push(Handle { ptr: state, snap });
+                        self.handles.push(Handle {
+                            ptr: state,
+                            snap,
+                            kept: false,
+                        });
                     }
                 }
             }

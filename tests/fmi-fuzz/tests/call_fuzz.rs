@@ -44,6 +44,12 @@ fn fuzz(name: &str) {
         "{name}: no step completed ({:?})",
         report.by_state
     );
+    // an FMU that writes files wrote its snapshots into the sandbox (and nothing outside:
+    // `fuzz::run` fails otherwise)
+    if target.folder.is_some() {
+        println!("{name}: {} files written in the sandbox", report.written);
+        assert!(report.written > 0, "{name}: nothing written in the sandbox");
+    }
 }
 
 #[test]
@@ -79,4 +85,9 @@ fn filament() {
 #[test]
 fn axoneme() {
     fuzz("Axoneme");
+}
+
+#[test]
+fn asl() {
+    fuzz("Asl");
 }
