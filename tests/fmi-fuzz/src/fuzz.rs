@@ -153,7 +153,7 @@ pub const TARGETS: [Target; 8] = [
         resources: "fmu/axoneme/resources/single",
         other: Some(("fmu/axoneme/resources/row8", "AxonemeRow8")),
         heavy: 1.0,
-        states: 0.005,
+        states: 0.01,
         heavy_budget: Some(20),
         steps: (1e-8, 1e-6),
         feedthrough: false,
