@@ -32,7 +32,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::fluid::{bounding_sphere, distance};
 use crate::kernel::{Mat3, Vec3};
-use crate::mobility::{NotPositiveDefinite, invert3, positive_definite};
+use crate::mobility::{NotPositiveDefinite, positive_definite, self_resistance_from_factor};
 use crate::periodic::ImageLattice;
 
 /// How the mobility problem is solved: `solver = "cholesky"`, or a table
@@ -177,17 +177,7 @@ impl CiliumBlocks {
                 }
                 if !positive_definite(&r) {
                     replaced += 1;
-                    let mut m = [[0.0; 3]; 3];
-                    for (a, row) in m.iter_mut().enumerate() {
-                        for (b, mab) in row.iter_mut().enumerate() {
-                            let (ra, rb) = (3 * k + a, 3 * k + b);
-                            *mab = (0..=ra.min(rb))
-                                .map(|c| factor[(ra, c)] * factor[(rb, c)])
-                                .sum::<f64>()
-                                / scale;
-                        }
-                    }
-                    r = invert3(&m);
+                    r = self_resistance_from_factor(factor.as_ref(), k, self.viscosity);
                 }
                 *block = r;
             }

@@ -296,21 +296,9 @@ impl MobilitySolver {
         replaced
     }
 
-    /// The inverse of the self-mobility block of factored point k \[N s/m\], from the factor:
-    /// $M_{kk} = L_{k\cdot} L_{k\cdot}^{\mathsf T}$.
+    /// The inverse of the self-mobility block of factored point k \[N s/m\].
     fn self_resistance(&self, k: usize) -> Mat3 {
-        let l = self.l();
-        let mut m = [[0.0; 3]; 3];
-        for (a, row) in m.iter_mut().enumerate() {
-            for (b, mab) in row.iter_mut().enumerate() {
-                let (ra, rb) = (3 * k + a, 3 * k + b);
-                *mab = (0..=ra.min(rb))
-                    .map(|c| l[(ra, c)] * l[(rb, c)])
-                    .sum::<f64>()
-                    / (8.0 * std::f64::consts::PI * self.viscosity);
-            }
-        }
-        invert3(&m)
+        self_resistance_from_factor(self.l(), k, self.viscosity)
     }
 
     /// The diagonal blocks of the resistance matrix $M^{-1}$ \[N s/m\] (module docs), one per
@@ -341,6 +329,22 @@ impl MobilitySolver {
             *block = b.map(|row| row.map(|x| x * scale));
         });
     }
+}
+
+/// The inverse of the self-mobility block of point k \[N s/m\] from the Cholesky factor L
+/// of $8\pi\mu M$: $M_{kk} = L_{k\cdot} L_{k\cdot}^{\mathsf T} / (8\pi\mu)$.
+pub(crate) fn self_resistance_from_factor(l: MatRef<'_, f64>, k: usize, viscosity: f64) -> Mat3 {
+    let mut m = [[0.0; 3]; 3];
+    for (a, row) in m.iter_mut().enumerate() {
+        for (b, mab) in row.iter_mut().enumerate() {
+            let (ra, rb) = (3 * k + a, 3 * k + b);
+            *mab = (0..=ra.min(rb))
+                .map(|c| l[(ra, c)] * l[(rb, c)])
+                .sum::<f64>()
+                / (8.0 * std::f64::consts::PI * viscosity);
+        }
+    }
+    invert3(&m)
 }
 
 /// Whether a symmetric 3x3 matrix is positive definite (leading minors).

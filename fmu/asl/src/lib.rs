@@ -333,6 +333,22 @@ impl AslFmu {
                     ),
                 });
             }
+            // A node farther from its base than the cilium is long, or out of the layer, is
+            // no cilium shape: refused before any grid is built from it.
+            let (reach, depth) = (1.5 * self.config.geometry.length, self.config.liquid.depth);
+            for (j, x) in nodes.iter().enumerate() {
+                let from_base = norm(&std::array::from_fn(|a| x[a] - b[a]));
+                if !(from_base <= reach && x[0] < depth) {
+                    return Err(ModelError::InvalidValue {
+                        variable: format!("cilium[{}].r[{},:]", i + 1, j + 1),
+                        value: format!("({:e}, {:e}, {:e}) m", x[0], x[1], x[2]),
+                        expected: format!(
+                            "a node of the cilium: within 1.5 cilium lengths ({reach:e} m) of \
+                             its base and below the top of the liquid (x < {depth:e} m)"
+                        ),
+                    });
+                }
+            }
         }
         Ok(())
     }

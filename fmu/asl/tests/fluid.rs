@@ -161,3 +161,23 @@ fn a_base_outside_the_patch_is_an_error_naming_the_variable() {
         other => panic!("expected an invalid value, got {other:?}"),
     }
 }
+
+/// The fuzzer's case (seed 1592651789): a node thrown to 1e300 m made the grid generator
+/// panic ("least-squares stencil spans 3D", `fmi2Fatal` through the C boundary); now the
+/// node is refused by name before any grid is built, and so is one above the liquid.
+#[test]
+fn a_node_far_from_its_cilium_is_an_error_naming_the_variable() {
+    for (value, axis) in [(1e300, 1), (-1e300, 1), (f64::MAX, 2), (3e-5, 1)] {
+        let (mut m, _) = model();
+        m.set_real(vr(0, 10, axis), value).unwrap();
+        match m.prepare_outputs() {
+            Err(ModelError::InvalidValue {
+                variable, expected, ..
+            }) => {
+                assert_eq!(variable, "cilium[1].r[10,:]", "{value:e}");
+                assert!(expected.contains("1.5 cilium lengths"), "{expected}");
+            }
+            other => panic!("{value:e}: expected an invalid value, got {other:?}"),
+        }
+    }
+}

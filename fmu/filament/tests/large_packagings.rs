@@ -75,14 +75,6 @@ fn large_packagings_are_the_row_of_8_extended() {
 /// Every packaging Cargo.toml lists as `large` is one of those compared above.
 #[test]
 fn every_large_packaging_is_compared() {
-    let manifest: toml::Value =
-        toml::from_str(&std::fs::read_to_string(root().join("Cargo.toml")).unwrap()).unwrap();
-    let large: Vec<&str> = manifest["package"]["metadata"]["fmu"]["large"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|d| d.as_str().unwrap().trim_start_matches("resources/"))
-        .collect();
     let compared: Vec<&str> = LARGE.iter().map(|l| l.0).collect();
-    assert_eq!(large, compared);
+    predicted::assert_large_listed(root(), &compared);
 }

@@ -260,3 +260,17 @@ pub fn assert_same(what: &str, generated: &str, predicted: &str) {
     );
     assert!(generated == *predicted, "{what}: line endings differ");
 }
+
+/// Asserts that the directories the crate's `Cargo.toml` (in `manifest_dir`) lists as `large`
+/// are exactly `compared`, in order: every large packaging is one a test compares.
+pub fn assert_large_listed(manifest_dir: &std::path::Path, compared: &[&str]) {
+    let text = std::fs::read_to_string(manifest_dir.join("Cargo.toml")).unwrap();
+    let manifest: toml::Value = toml::from_str(&text).unwrap();
+    let large: Vec<&str> = manifest["package"]["metadata"]["fmu"]["large"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d.as_str().unwrap().trim_start_matches("resources/"))
+        .collect();
+    assert_eq!(large, compared);
+}
