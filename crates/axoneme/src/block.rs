@@ -406,6 +406,38 @@ impl BlockScatter<'_> {
         self.next += 1;
     }
 
+    /// Add the tangent `k` of an element with global slots `slots` (column-major,
+    /// `slots.len()` square): its entries between free slots, row by row, as that many
+    /// [`BlockScatter::push`]es would.
+    #[inline]
+    pub(crate) fn push_element(&mut self, slots: &[Option<usize>], k: &[f64]) {
+        let n = slots.len();
+        let free = slots.iter().filter(|s| s.is_some()).count();
+        let map = &self.map[self.next..self.next + free * free];
+        self.next += free * free;
+        if free == n {
+            for (a, row) in map.chunks_exact(n).enumerate() {
+                for (b, slot) in row.iter().enumerate() {
+                    self.storage[*slot as usize] += k[a + n * b];
+                }
+            }
+            return;
+        }
+        let mut slot = map.iter();
+        for (a, ga) in slots.iter().enumerate() {
+            if ga.is_none() {
+                continue;
+            }
+            for (b, gb) in slots.iter().enumerate() {
+                if gb.is_some()
+                    && let Some(s) = slot.next()
+                {
+                    self.storage[*s as usize] += k[a + n * b];
+                }
+            }
+        }
+    }
+
     /// Add values in assembly order.
     pub(crate) fn extend(&mut self, values: &[f64]) {
         for v in values {

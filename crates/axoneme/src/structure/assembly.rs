@@ -38,6 +38,27 @@ impl TangentSink<'_> {
             TangentSink::Blocks(blocks) => blocks.push(v),
         }
     }
+
+    /// The tangent `k` (column-major) of an element with global slots `slots`: its entries
+    /// between free slots, row by row (the pattern order).
+    #[inline]
+    fn push_element(&mut self, slots: &[Option<usize>], k: &[f64]) {
+        match self {
+            TangentSink::Values(values) => {
+                let n = slots.len();
+                for (a, ga) in slots.iter().enumerate() {
+                    if ga.is_some() {
+                        for (b, gb) in slots.iter().enumerate() {
+                            if gb.is_some() {
+                                values.push(k[a + n * b]);
+                            }
+                        }
+                    }
+                }
+            }
+            TangentSink::Blocks(blocks) => blocks.push_element(slots, k),
+        }
+    }
 }
 
 /// Sparse pattern of the tangent and, with a block layout, the dense blocks it is assembled
@@ -271,16 +292,7 @@ impl Structure {
                     }
                 }
                 if let Some(k) = k {
-                    let n = slots.len();
-                    for (a, ga) in slots.iter().enumerate() {
-                        if ga.is_some() {
-                            for (b, gb) in slots.iter().enumerate() {
-                                if gb.is_some() {
-                                    sink.push(k[a + n * b]);
-                                }
-                            }
-                        }
-                    }
+                    sink.push_element(slots, k);
                 }
             });
         }
