@@ -6,7 +6,7 @@
 //! [`Scenario::resolve`] checks names against the FMUs' variable tables and produces a
 //! [`SystemPlan`]. Errors name the file, the key, the variable and what was expected.
 
-use std::collections::{BTreeMap, HashMap, HashSet};
+use std::collections::{BTreeMap, BTreeSet, HashMap, HashSet};
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -123,6 +123,9 @@ pub enum ScenarioError {
     /// A variable that the instance does not have (with that role).
     #[error(transparent)]
     UnknownVariable(Box<UnknownVariable>),
+    /// An `[output] variables` pattern that matches no variable of its instance.
+    #[error(transparent)]
+    UnmatchedPattern(Box<UnmatchedPattern>),
     /// An FMU that cannot be used.
     #[error("{}: key `{key}`: {source}", file.display())]
     Load {
@@ -158,6 +161,88 @@ pub struct UnknownVariable {
     pub expected_plural: &'static str,
     /// The variables of that role.
     pub known: Vec<String>,
+}
+
+/// An `[output] variables` pattern (`cilium[*].phase`) that matches no variable (but Strings)
+/// of its instance.
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "{}: key `{key}`: instance `{instance}` ({model}) has no variable (but Strings) matching `{pattern}`, `*` standing for one index{}",
+    file.display(), suggestion(pattern, forms, "name forms")
+)]
+pub struct UnmatchedPattern {
+    /// The scenario file.
+    pub file: PathBuf,
+    /// The key, e.g. `output.variables[2]`.
+    pub key: String,
+    /// The instance.
+    pub instance: String,
+    /// The instance's model name.
+    pub model: String,
+    /// The pattern given, without the instance.
+    pub pattern: String,
+    /// The instance's variable names (but Strings) with every index written `*`, each once,
+    /// sorted: what a pattern may match.
+    pub forms: Vec<String>,
+}
+
+/// Whether `name` is a pattern of `[output] variables`: it has a `*`.
+fn is_pattern(name: &str) -> bool {
+    name.contains('*')
+}
+
+/// Whether every `*` of `name` is a whole index inside `[...]`: after `[` or `,`, before `,`
+/// or `]`.
+fn well_formed_pattern(name: &str) -> bool {
+    let bytes = name.as_bytes();
+    bytes.iter().enumerate().all(|(i, &b)| {
+        b != b'*'
+            || (i > 0
+                && matches!(bytes[i - 1], b'[' | b',')
+                && matches!(bytes.get(i + 1), Some(b',' | b']')))
+    })
+}
+
+/// The indices that the `*`s of a pattern, split at its `*`s into `parts`, stand for in
+/// `name`, or `None` when `name` does not match. A `*` stands for one unsigned decimal index;
+/// since a `*` is always followed by `,` or `]`, its digits end unambiguously.
+fn pattern_indices(parts: &[&str], name: &str) -> Option<Vec<u64>> {
+    let (first, rest) = parts.split_first()?;
+    let mut tail = name.strip_prefix(first)?;
+    let mut indices = Vec::with_capacity(rest.len());
+    for part in rest {
+        let digits = tail.bytes().take_while(u8::is_ascii_digit).count();
+        if digits == 0 {
+            return None;
+        }
+        indices.push(tail[..digits].parse().ok()?);
+        tail = tail[digits..].strip_prefix(part)?;
+    }
+    tail.is_empty().then_some(indices)
+}
+
+/// `name` with every whole index inside `[...]` written `*`: `cilium[3].r[2,1]` gives
+/// `cilium[*].r[*,*]`.
+fn name_form(name: &str) -> String {
+    let bytes = name.as_bytes();
+    let mut form = String::with_capacity(name.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let digits = bytes[i..].iter().take_while(|b| b.is_ascii_digit()).count();
+        if digits > 0
+            && i > 0
+            && matches!(bytes[i - 1], b'[' | b',')
+            && matches!(bytes.get(i + digits), Some(b',' | b']'))
+        {
+            form.push('*');
+            i += digits;
+        } else {
+            let c = name[i..].chars().next().unwrap_or_default();
+            form.push(c);
+            i += c.len_utf8().max(1);
+        }
+    }
+    form
 }
 
 #[derive(Debug, Deserialize)]
@@ -286,7 +371,9 @@ pub struct ConnectionEntry {
 /// The `[output]` table after checks.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutputConfig {
-    /// Recorded variables; `None` records every output (not String) of every instance.
+    /// Recorded variables, as written: names, or patterns with `*` for whole indices
+    /// (`cilium[*].r[*,1]`), expanded by [`Scenario::resolve`]; `None` records every output
+    /// (not String) of every instance.
     pub variables: Option<Vec<QualifiedName>>,
     /// Record every n-th communication point (default: 1).
     pub every: u64,
@@ -569,7 +656,18 @@ impl Scenario {
             Some(list) => Some(
                 list.iter()
                     .enumerate()
-                    .map(|(i, v)| qualified(&format!("output.variables[{i}]"), v))
+                    .map(|(i, v)| {
+                        let key = format!("output.variables[{i}]");
+                        let q = qualified(&key, v)?;
+                        if !well_formed_pattern(&q.variable) {
+                            return Err(value_error(
+                                &key,
+                                "a name whose `*`s are whole indices inside `[...]`, e.g. `cilia.cilium[*].r[*,1]`",
+                                format!("{v:?}"),
+                            ));
+                        }
+                        Ok(q)
+                    })
                     .collect::<Result<Vec<_>, _>>()?,
             ),
         };
@@ -697,6 +795,60 @@ impl Scenario {
             });
         }
         Ok(())
+    }
+
+    /// The variables that a run of consecutive `[output] variables` patterns (`patterns`, the
+    /// first at `output.variables[first]`) match, in column order: by the indices the `*`s
+    /// stand for (the first `*`'s, then the second's, ...; numerically, a pattern with fewer
+    /// `*`s before one with more), then by the pattern's place in the list. So
+    /// `cilium[*].phase`, `cilium[*].r[*,1]`, `cilium[*].r[*,2]` give cilium 1's phase,
+    /// `r[1,1]`, `r[1,2]`, `r[2,1]`, ..., then cilium 2's. A pattern matches the variables of
+    /// any causality but Strings; one that matches none is an error.
+    fn expand_patterns(
+        &self,
+        descriptions: &[&SlaveDescription],
+        first: usize,
+        patterns: &[QualifiedName],
+    ) -> Result<Vec<VarRef>, ScenarioError> {
+        let mut columns: Vec<(Vec<u64>, usize, VarRef)> = Vec::new();
+        for (p, q) in patterns.iter().enumerate() {
+            let d = descriptions[q.instance];
+            let parts: Vec<&str> = q.variable.split('*').collect();
+            let before = columns.len();
+            for (j, v) in d.variables.iter().enumerate() {
+                if v.variable_type == VariableType::String {
+                    continue;
+                }
+                if let Some(indices) = pattern_indices(&parts, &v.name) {
+                    let r = VarRef {
+                        instance: q.instance,
+                        variable: j,
+                    };
+                    columns.push((indices, p, r));
+                }
+            }
+            if columns.len() == before {
+                let forms: BTreeSet<String> = d
+                    .variables
+                    .iter()
+                    .filter(|v| v.variable_type != VariableType::String)
+                    .map(|v| name_form(&v.name))
+                    .collect();
+                return Err(ScenarioError::UnmatchedPattern(Box::new(
+                    UnmatchedPattern {
+                        file: self.file.clone(),
+                        key: format!("output.variables[{}]", first + p),
+                        instance: self.fmus[q.instance].name.clone(),
+                        model: d.model_name.clone(),
+                        pattern: q.variable.clone(),
+                        forms: forms.into_iter().collect(),
+                    },
+                )));
+            }
+        }
+        // Stable: equal keys (one pattern, one name twice in a table) keep the table's order.
+        columns.sort_by(|a, b| (&a.0, a.1).cmp(&(&b.0, b.1)));
+        Ok(columns.into_iter().map(|(_, _, r)| r).collect())
     }
 
     /// Checks names against the slaves' variable tables (one description per `fmu` entry, in
@@ -993,9 +1145,28 @@ impl Scenario {
                 })
                 .collect(),
             Some(list) => {
+                // Each variable once, at its first place; consecutive patterns are expanded
+                // together (see `expand_patterns`).
                 let mut recorded = Vec::with_capacity(list.len());
-                for (k, q) in list.iter().enumerate() {
+                let mut seen: HashSet<VarRef> = HashSet::with_capacity(list.len());
+                let mut k = 0;
+                while k < list.len() {
+                    let q = &list[k];
+                    if is_pattern(&q.variable) {
+                        let end = k + list[k..]
+                            .iter()
+                            .take_while(|q| is_pattern(&q.variable))
+                            .count();
+                        for r in self.expand_patterns(descriptions, k, &list[k..end])? {
+                            if seen.insert(r) {
+                                recorded.push(r);
+                            }
+                        }
+                        k = end;
+                        continue;
+                    }
                     let key = format!("output.variables[{k}]");
+                    k += 1;
                     let Some((index, v)) = variable(q.instance, &q.variable) else {
                         let all = [
                             Causality::Output,
@@ -1023,10 +1194,13 @@ impl Scenario {
                             ),
                         ));
                     }
-                    recorded.push(VarRef {
+                    let r = VarRef {
                         instance: q.instance,
                         variable: index,
-                    });
+                    };
+                    if seen.insert(r) {
+                        recorded.push(r);
+                    }
                 }
                 recorded
             }

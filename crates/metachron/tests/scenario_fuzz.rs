@@ -2,10 +2,11 @@
 //! an error, never a panic, through parsing (`Scenario::from_toml`), the time grid and name
 //! resolution against real FMUs' variable tables (`Scenario::resolve`).
 //!
-//! The inputs: every example scenario, the embedded default and the oscillator-damper pair,
-//! mutated (a value replaced by an extreme or ill-typed one, a key by another known key,
-//! lines dropped, duplicated or swapped, bytes flipped, inserted or cut off), and documents
-//! made of random known keys, table headers and values. `METACHRON_FUZZ_CASES` sets the
+//! The inputs: every example scenario, the embedded default (also with `[output] variables`
+//! patterns) and the oscillator-damper pair, mutated (a value replaced by an extreme or
+//! ill-typed one, a key by another known key, lines dropped, duplicated or swapped, bytes
+//! flipped, inserted or cut off), and documents made of random known keys, table headers and
+//! values. `METACHRON_FUZZ_CASES` sets the
 //! number of cases (default below: a few seconds in a release build); the generator is
 //! seeded, so a failure repeats, and the failing input is printed.
 
@@ -129,6 +130,9 @@ const VALUES: &[&str] = &[
     "[[]]",
     "[1, \"a\", true]",
     "[\"oscillator\", \"oscillator\"]",
+    "[\"cilia.cilium[*].r[*,1]\", \"cilia.cilium[1].phase\", \"cilia.cilium[*].phase\"]",
+    "[\"fluid.cilium[*].f[*,*]\", \"cilia.cilium[*].phse\"]",
+    "[\"cilia.cilium[*\", \"cilia.*\", \"cilia.cilium[*1].r[,*]\"]",
     "[\"nobody\"]",
     "{}",
     "{ seed = -1 }",
@@ -145,6 +149,16 @@ fn corpus() -> Vec<String> {
         // FMU paths relative to the working directory: the repository root, not the base
         // of the others.
         metachron::scenario::DEFAULT_SCENARIO.replace("\"target/fmu/", "\"../../target/fmu/"),
+        // The same, recording through `[output] variables` patterns (on one line, so that
+        // the value mutations reach them).
+        format!(
+            "{}[output]\nvariables = [\"fluid.flux_y\", \"cilia.cilium[*].phase\", \"cilia.cilium[*].r[*,1]\", \"cilia.cilium[1].r[*,2]\"]\n",
+            metachron::scenario::DEFAULT_SCENARIO
+                .replace("\"target/fmu/", "\"../../target/fmu/")
+                .split("[output]")
+                .next()
+                .unwrap()
+        ),
         common::pair_scenario("aitken", 0.01, 1.0, "tolerance = 1e-9"),
         common::pair_scenario("iqn-ils", 0.01, 1.0, "max_columns = 3"),
         common::pair_scenario(
