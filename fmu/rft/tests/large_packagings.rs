@@ -6,7 +6,7 @@
 #[path = "../../filament/tests/support/predicted.rs"]
 mod predicted;
 
-use predicted::{Target, assert_same, predict};
+use predicted::{Target, assert_same, fluid_start, predict};
 use std::path::Path;
 
 /// `(count, columns, spacing, column_spacing)` of each large packaging, from its config's
@@ -32,19 +32,11 @@ fn generated(dir: &str) -> String {
         .xml
 }
 
-/// Whether `rest` is `r[j,a]` with this component `a`.
-fn position(rest: &str, a: &str) -> bool {
-    rest.strip_prefix("r[")
-        .and_then(|r| r.strip_suffix(']'))
-        .and_then(|r| r.split_once(','))
-        .is_some_and(|(_, c)| c == a)
-}
-
 /// The predictor reproduces the row of 8 from its first cilium (bases 2 um apart along y),
 /// so a difference below is the large packaging's, not the predictor's.
 #[test]
 fn the_prediction_of_the_row_of_8_is_its_checked_in_description() {
-    let start = |k: usize, rest: &str| position(rest, "2").then_some(k as f64 * 2.0e-6);
+    let start = |k: usize, rest: &str| fluid_start(k, rest, 1, 2.0e-6, 2.0e-6);
     let text = row8();
     let target = Target {
         count: 8,
@@ -58,15 +50,7 @@ fn the_prediction_of_the_row_of_8_is_its_checked_in_description() {
 fn large_packagings_are_the_row_of_8_extended() {
     let text = row8();
     for (dir, id, count, columns, spacing, column_spacing) in LARGE {
-        let start = |k: usize, rest: &str| {
-            if position(rest, "2") {
-                Some((k / columns) as f64 * spacing)
-            } else if position(rest, "3") {
-                Some((k % columns) as f64 * column_spacing)
-            } else {
-                None
-            }
-        };
+        let start = |k: usize, rest: &str| fluid_start(k, rest, columns, spacing, column_spacing);
         let on = format!("on {count} cilia");
         let target = Target {
             count,

@@ -6,7 +6,7 @@
 #[path = "../../filament/tests/support/predicted.rs"]
 mod predicted;
 
-use predicted::{Target, assert_same, predict};
+use predicted::{Target, assert_same, fluid_start, predict};
 use std::path::Path;
 
 /// `(directory, model identifier, count, columns, spacing, column_spacing)` of each large
@@ -41,20 +41,11 @@ fn generated(dir: &str) -> String {
     .xml
 }
 
-/// The coordinate `a` (1-based) of a node position `r[j,a]`, or `None` for other variables.
-fn position_axis(rest: &str) -> Option<usize> {
-    let inner = rest.strip_prefix("r[")?.strip_suffix(']')?;
-    inner.split_once(',')?.1.parse().ok()
-}
-
 /// The predictor reproduces the row of 8 from its first cilium (bases 2 um apart along y),
 /// so a difference below is the large packaging's, not the predictor's.
 #[test]
 fn the_prediction_of_the_row_of_8_is_its_checked_in_description() {
-    let start = |k: usize, rest: &str| match position_axis(rest) {
-        Some(2) => Some(k as f64 * 2.0e-6),
-        _ => None,
-    };
+    let start = |k: usize, rest: &str| fluid_start(k, rest, 1, 2.0e-6, 2.0e-6);
     let text = row8();
     let target = Target {
         count: 8,
@@ -68,11 +59,7 @@ fn the_prediction_of_the_row_of_8_is_its_checked_in_description() {
 fn large_packagings_are_the_row_of_8_extended() {
     let text = row8();
     for (dir, id, count, columns, spacing, column_spacing) in LARGE {
-        let start = |k: usize, rest: &str| match position_axis(rest) {
-            Some(2) => Some((k / columns) as f64 * spacing),
-            Some(3) => Some((k % columns) as f64 * column_spacing),
-            _ => None,
-        };
+        let start = |k: usize, rest: &str| fluid_start(k, rest, columns, spacing, column_spacing);
         let row_of = format!("on {count} ");
         let target = Target {
             count,

@@ -274,3 +274,28 @@ pub fn assert_large_listed(manifest_dir: &std::path::Path, compared: &[&str]) {
         .collect();
     assert_eq!(large, compared);
 }
+
+/// The coordinate `a` (1-based) of a node position `r[j,a]`, or `None` for other variables.
+#[allow(dead_code)] // the fluids' tests use it, the filament's does not
+pub fn position_axis(rest: &str) -> Option<usize> {
+    let inner = rest.strip_prefix("r[")?.strip_suffix(']')?;
+    inner.split_once(',')?.1.parse().ok()
+}
+
+/// The start value that a fluid's lattice gives variable `cilium[k + 1].rest`: the base's y
+/// and z for every node position `r[j,2]` and `r[j,3]` of the straight start shape, `None`
+/// for every other variable.
+#[allow(dead_code)] // the fluids' tests use it, the filament's does not
+pub fn fluid_start(
+    k: usize,
+    rest: &str,
+    columns: usize,
+    spacing: f64,
+    column_spacing: f64,
+) -> Option<f64> {
+    match position_axis(rest) {
+        Some(2) => Some((k / columns) as f64 * spacing),
+        Some(3) => Some((k % columns) as f64 * column_spacing),
+        _ => None,
+    }
+}
