@@ -13,7 +13,7 @@
 //! and 21 at 64, and a row 1 mm apart converges at once (`tests/iterative.rs`). The cost per evaluation is the assembly, $n^2$ kernel evaluations,
 //! plus $2 (3n)^2$ flops per iteration; the memory $8 (3n)^2$ bytes.
 //!
-//! The same blocks give [`CiliumBlocks::isolated_translation_resistance`]: the force on each
+//! The same blocks give `CiliumBlocks::isolated_translation_resistance`: the force on each
 //! node when its cilium, alone above the wall, translates with unit velocity,
 //! $\mathrm{sym}\sum_{k\in c}(M_{cc}^{-1})_{jk}$. It needs no solve with the whole matrix,
 //! which is why the iterative solver uses it as the interface's `R`
