@@ -227,6 +227,8 @@ pub struct ConjugateGradients {
     point_cilium: Vec<usize>,
     /// Per cilium, the near cilia (itself first), as indices into `cilia`, flattened.
     near_sources: Vec<usize>,
+    /// Whether cilia a and b are near (exact blocks), at `a * count + b`.
+    near_pairs: Vec<bool>,
     /// Exact blocks of $8\pi\mu M$ from each cilium's near sources, row major per cilium.
     near: Vec<f64>,
     /// Coarse groups: their points, their cilium.
@@ -263,6 +265,7 @@ impl ConjugateGradients {
             cilia: Vec::new(),
             point_cilium: Vec::new(),
             near_sources: Vec::new(),
+            near_pairs: Vec::new(),
             near: Vec::new(),
             groups: Vec::new(),
             point_group: Vec::new(),
@@ -334,13 +337,19 @@ impl ConjugateGradients {
             }
         };
         self.near_sources.clear();
+        let count = self.cilia.len();
+        self.near_pairs.clear();
+        self.near_pairs.resize(count * count, false);
         let mut offset = 0;
-        for a in 0..self.cilia.len() {
+        for a in 0..count {
             let first = self.near_sources.len();
             self.near_sources.push(a);
             self.near_sources
                 .extend((0..self.cilia.len()).filter(|&b| b != a && !far(a, b)));
             let sources = first..self.near_sources.len();
+            for &b in &self.near_sources[sources.clone()] {
+                self.near_pairs[a * count + b] = true;
+            }
             let width = 3 * self.near_sources[sources.clone()]
                 .iter()
                 .map(|&b| self.cilia[b].points.len())
@@ -402,8 +411,8 @@ impl ConjugateGradients {
                 .iter()
                 .map(|(r, _)| bounding_sphere(&points[r.clone()]).0)
                 .collect();
-            let near_pair =
-                |a: usize, b: usize| self.near_sources[self.cilia[a].sources.clone()].contains(&b);
+            let (near_pairs, count) = (&self.near_pairs, self.cilia.len());
+            let near_pair = |a: usize, b: usize| near_pairs[a * count + b];
             let groups = &self.groups;
             self.coarse
                 .par_chunks_mut(3 * m)
